@@ -1,0 +1,4 @@
+# Two-way coupling between the fluid and Bullet rigid bodies.
+add_library(coupling src/BulletConversions.cpp)
+target_include_directories(coupling PUBLIC include)
+target_link_libraries(coupling PUBLIC sph PkgConfig::BULLET)

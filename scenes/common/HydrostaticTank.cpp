@@ -1,0 +1,169 @@
+#include "HydrostaticTank.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sph/BoxSampling.hpp"
+
+namespace sph::scenes {
+
+namespace {
+
+void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
+  require(def.particleSpacing > 0, "dx must be positive");
+  require(def.waterDepth > 0, "depth must be positive");
+  require(def.tankWidth > 0, "tank width must be positive");
+  require(def.waterDepth >= 4 * def.particleSpacing, "depth must be at least 4 dx");
+  require(def.tankWidth >= 4 * def.particleSpacing, "tank width must be at least 4 dx");
+  require(def.soundSpeedFactor > 0, "sound speed factor must be positive");
+  require(!def.soundSpeed || *def.soundSpeed > 0, "sound speed must be positive");
+  require(def.artificialViscosity >= 0, "artificial viscosity must not be negative");
+  require(!def.viscosity || *def.viscosity >= 0, "viscosity must not be negative");
+
+  const Real dx = def.particleSpacing;
+  const int layers = particlesAcross(def.waterDepth, dx);
+  const int across = particlesAcross(def.tankWidth, dx);
+  const Real depth = Real(layers) * dx;
+  const Real width = Real(across) * dx;
+  const Real tankHeight = depth + std::max(Real(4) * dx, Real(0.25) * depth);
+
+  FluidParameters fluid;
+  fluid.particleSpacing = dx;
+  fluid.kernel = def.kernel;
+  const Real g = -fluid.gravity.z();
+  const Real c0 = def.soundSpeed ? *def.soundSpeed : def.soundSpeedFactor * std::sqrt(Real(2) * g * depth);
+  fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
+  const Real h = Real(0.5) * fluid.supportRadius();
+  fluid.viscosity = def.viscosity ? *def.viscosity : def.artificialViscosity * h * c0 / Real(10);
+
+  const Aabb inner{Vec3::Zero(), Vec3(width, width, tankHeight)};
+  const auto water = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(width, width, depth)}, dx);
+  StaticBoundary boundary;
+  const auto walls = sampleTankWalls(inner, dx);
+  const std::uint32_t wallObject = boundary.addObject(walls);
+
+  GuardSettings guard;
+  const Real margin = fluid.supportRadius();
+  guard.domain = Aabb{inner.lower - Vec3::Constant(margin), inner.upper + Vec3(margin, margin, tankHeight)};
+  guard.maxSpeed = c0;  // a still tank moving at the speed of sound has blown up
+
+  Executor executor(def.threads);
+  return HydrostaticTank{Simulation(fluid, water, std::move(boundary), guard, executor), inner, depth, c0,
+                         wallObject};
+}
+
+HydrostaticSample measureHydrostatics(const HydrostaticTank& tank) {
+  const Simulation& sim = tank.simulation;
+  const Real rc = sim.parameters().supportRadius();
+  const Real dx = sim.parameters().particleSpacing;
+  const Aabb& inner = tank.tankInner;
+  HydrostaticSample sample;
+  sample.time = sim.time();
+  sample.densityError = densityError(sim);
+  sample.kineticEnergy = kineticEnergy(sim);
+
+  // Floor load on the central floor particles (the layer below z = 0).
+  const auto forces = sim.boundaryForces();
+  if (!forces.empty()) {
+    const auto xb = sim.boundary().positions();
+    double forceZ = 0;
+    std::size_t count = 0;
+    for (std::size_t b = 0; b < xb.size(); ++b) {
+      const Vec3& x = xb[b];
+      const bool floor = x.z() < inner.lower.z();
+      const bool central = x.x() >= inner.lower.x() + rc && x.x() <= inner.upper.x() - rc &&
+                           x.y() >= inner.lower.y() + rc && x.y() <= inner.upper.y() - rc;
+      if (floor && central) {
+        forceZ += forces[b].z();
+        ++count;
+      }
+    }
+    if (count > 0) sample.floorPressure = -forceZ / (static_cast<double>(count) * dx * dx);
+  }
+
+  // Least-squares line through the interior particles' pressures.
+  const auto x = sim.positions();
+  const auto p = sim.pressures();
+  double n = 0, sz = 0, szz = 0, sp = 0, szp = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vec3& xi = x[i];
+    const bool interior = xi.x() >= inner.lower.x() + rc && xi.x() <= inner.upper.x() - rc &&
+                          xi.y() >= inner.lower.y() + rc && xi.y() <= inner.upper.y() - rc &&
+                          xi.z() >= rc && xi.z() <= tank.waterDepth - rc;
+    if (!interior) continue;
+    n += 1;
+    sz += xi.z();
+    szz += double(xi.z()) * xi.z();
+    sp += p[i];
+    szp += double(xi.z()) * p[i];
+  }
+  const double denominator = n * szz - sz * sz;
+  if (n > 2 && denominator > 0) {
+    sample.pressureGradient = (n * szp - sz * sp) / denominator;
+    sample.fluidPressureAtFloor = (sp - sample.pressureGradient * sz) / n;
+  }
+
+  for (const auto& xi : x)
+    if (!inner.contains(xi)) ++sample.particlesOutsideTank;
+  return sample;
+}
+
+HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double sampleInterval,
+                                  double averagingWindow,
+                                  const std::function<void(const HydrostaticSample&)>& onSample) {
+  Simulation& sim = tank.simulation;
+  sim.setRecordBoundaryForces(true);
+  HydrostaticRun run;
+  const Real g = -sim.parameters().gravity.z();
+  run.expectedBottomPressure = double(sim.parameters().restDensity) * g * tank.waterDepth;
+  const auto start = std::chrono::steady_clock::now();
+  double nextSample = 0;
+  std::size_t averaged = 0;
+  auto accumulate = [&](const HydrostaticSample& s) {
+    auto& m = run.mean;
+    m.floorPressure += s.floorPressure;
+    m.fluidPressureAtFloor += s.fluidPressureAtFloor;
+    m.pressureGradient += s.pressureGradient;
+    m.densityError.mean += s.densityError.mean;
+    m.densityError.max = std::max(m.densityError.max, s.densityError.max);
+    m.kineticEnergy += s.kineticEnergy;
+    m.particlesOutsideTank = std::max(m.particlesOutsideTank, s.particlesOutsideTank);
+    ++averaged;
+  };
+  while (sim.time() < endTime) {
+    if (auto failure = sim.step()) {
+      run.failure = failure;
+      break;
+    }
+    if (sim.time() >= nextSample || sim.time() >= endTime) {
+      const HydrostaticSample s = measureHydrostatics(tank);
+      run.samples.push_back(s);
+      run.maxKineticEnergy = std::max(run.maxKineticEnergy, s.kineticEnergy);
+      if (s.time >= endTime - averagingWindow) accumulate(s);
+      if (onSample) onSample(s);
+      nextSample += sampleInterval;
+    }
+  }
+  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (averaged > 0) {
+    auto& m = run.mean;
+    const double k = 1.0 / static_cast<double>(averaged);
+    m.floorPressure *= k;
+    m.fluidPressureAtFloor *= k;
+    m.pressureGradient *= k;
+    m.densityError.mean *= k;
+    m.kineticEnergy *= k;
+    m.time = sim.time();
+  }
+  return run;
+}
+
+}  // namespace sph::scenes

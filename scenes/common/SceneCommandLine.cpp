@@ -1,0 +1,51 @@
+#include "SceneCommandLine.hpp"
+
+#include <cmath>
+#include <iostream>
+
+namespace sph::scenes {
+
+int parseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::string message = e.what();
+    for (auto& c : message)
+      if (c == '\n') c = ' ';
+    return reportBadInput(app.get_name(), message);
+  }
+  return -1;
+}
+
+int reportBadInput(const std::string& scene, const std::string& message) {
+  std::cerr << scene << ": error: " << message << "\n";
+  return kExitBadInput;
+}
+
+namespace {
+CLI::Validator numberCheck(const std::string& name, bool allowZero) {
+  return CLI::Validator(
+      [allowZero](std::string& text) -> std::string {
+        double value = 0;
+        try {
+          std::size_t used = 0;
+          value = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (...) {
+          return "'" + text + "' is not a number";
+        }
+        if (!std::isfinite(value) || value < 0 || (!allowZero && value == 0))
+          return text + " is out of range; accepted: " + (allowZero ? "[0, inf)" : "(0, inf)");
+        return {};
+      },
+      allowZero ? "NUMBER >= 0" : "NUMBER > 0", name);
+}
+}  // namespace
+
+CLI::Validator positive() { return numberCheck("positive", false); }
+CLI::Validator nonNegative() { return numberCheck("non-negative", true); }
+
+}  // namespace sph::scenes

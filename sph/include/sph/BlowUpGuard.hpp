@@ -1,0 +1,42 @@
+#pragma once
+/// Detects a simulation that has blown up, so that it stops with a diagnosis
+/// instead of running on with garbage.
+///
+/// Checks, in this order: non-finite position or velocity, a particle outside
+/// the domain, a speed above the runaway limit, a density outside
+/// (0, maxDensityRatio * rho0], a time step that collapsed below minTimeStep.
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "sph/Executor.hpp"
+#include "sph/Real.hpp"
+
+namespace sph {
+
+struct GuardSettings {
+  Aabb domain;                       ///< particles must stay inside [m]
+  Real maxSpeed = 100;               ///< runaway speed [m/s]
+  Real maxDensityRatio = Real(1.5);  ///< rho / rho0 above this is a blow-up
+  Real minTimeStep = Real(1e-7);     ///< [s]
+};
+
+/// What went wrong, in one line ("which check, which particle, value, limit").
+struct GuardViolation {
+  std::string check;
+  std::string message;
+};
+
+/// Positions, velocities (after integration) and ids of the fluid.
+std::optional<GuardViolation> checkKinematics(const GuardSettings& settings, std::span<const Vec3> positions,
+                                              std::span<const Vec3> velocities,
+                                              std::span<const std::uint32_t> ids, const Executor& executor);
+
+std::optional<GuardViolation> checkDensity(const GuardSettings& settings, Real restDensity,
+                                           std::span<const Real> densities, std::span<const std::uint32_t> ids,
+                                           const Executor& executor);
+
+std::optional<GuardViolation> checkTimeStep(const GuardSettings& settings, Real dt);
+
+}  // namespace sph

@@ -1,0 +1,36 @@
+#pragma once
+/// Particle sampling of boxes: fluid blocks and boundary layers.
+///
+/// Convention (side view, spacing dx, o fluid, x boundary):
+///
+///     x . o . o . o . x        the boundary layer lies dx/2 outside the
+///     x . o . o . o . x        wall surface |, the fluid lattice dx/2
+///     x . o . o . o . x        inside it: fluid and wall particles are one
+///     x   x   x   x   x        spacing apart, as fluid particles are from
+///   --|---------------|--      each other, and a block of n particles fills
+///     0               L        exactly n dx of the tank.
+
+#include <vector>
+
+#include "sph/Real.hpp"
+
+namespace sph {
+
+/// Number of particles of spacing dx across a length (at least 1).
+int particlesAcross(Real length, Real dx);
+
+/// Fluid particles on the lattice (i + 1/2) dx inside `box`, with
+/// particlesAcross() per axis, starting at box.lower.
+std::vector<Vec3> sampleFluidBlock(const Aabb& box, Real dx);
+
+/// One boundary layer for an open-top tank whose inner surface is `inner`
+/// (floor at inner.lower.z(), walls up to inner.upper.z()): floor and four
+/// side walls, dx/2 outside the surfaces, at spacing dx, no duplicates at
+/// edges and corners.
+std::vector<Vec3> sampleTankWalls(const Aabb& inner, Real dx);
+
+/// One boundary layer on the surface of a solid box, dx/2 inside its faces,
+/// at spacing close to dx, no duplicates.
+std::vector<Vec3> sampleBoxSurface(const Aabb& box, Real dx);
+
+}  // namespace sph

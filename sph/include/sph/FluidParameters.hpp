@@ -1,0 +1,55 @@
+#pragma once
+/// Everything the fluid solver needs to know about the fluid, with units.
+
+#include "sph/EquationOfState.hpp"
+#include "sph/Real.hpp"
+#include "sph/kernels/KernelSet.hpp"
+
+namespace sph {
+
+/// Bounds of the adaptive time step (see Simulation::chooseTimeStep):
+///   dt = min( cfl     * h / (c + v_max),       Monaghan 1992 acoustic CFL
+///             force   * sqrt(h / |a|_max),     Monaghan 1992 force limit
+///             viscous * h^2 / nu,              Morris et al. 1997
+///             maxTimeStep )
+/// with h = r_c / 2 the smoothing length. Larger factors mean fewer, less
+/// stable steps; the defaults are the customary values.
+struct TimeStepLimits {
+  Real cfl = Real(0.4);       ///< (0, 1]
+  Real force = Real(0.25);    ///< (0, 1]
+  Real viscous = Real(0.125); ///< (0, 1]
+  Real maxTimeStep = Real(5e-3);  ///< [s]
+};
+
+/// Discretization of the pressure force -grad p / rho.
+///
+/// Monaghan1992: a_i = -sum_j m (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij
+///   (J.J. Monaghan, "Smoothed particle hydrodynamics", Annu. Rev. Astron.
+///   Astrophys. 30 (1992) 543-574, eq. 3.3). Consistent: it reproduces grad p
+///   in the interior, so still water carries the hydrostatic pressure.
+/// Muller2003: a_i = -(1/rho_i) sum_j m (p_i + p_j) / (2 rho_j) grad W_ij
+///   (Mueller et al. 2003, eq. 10, the seed's eq. 3). Also momentum
+///   conserving, but in the interior it equals grad p / 2: still water then
+///   settles with twice the hydrostatic pressure and twice the compression
+///   (measured in tests/fluid). Kept for fidelity to the paper.
+enum class PressureForce { Monaghan1992, Muller2003 };
+
+struct FluidParameters {
+  Real restDensity = 1000;                 ///< rho0 [kg/m^3]
+  Real particleSpacing = Real(0.02);       ///< dx [m]; particle mass is rho0 dx^3
+  Real supportRadiusFactor = 2;            ///< r_c / dx; 2 gives ~30 neighbours with the cubic spline
+  KernelChoice kernel = KernelChoice::CubicSpline;
+  EquationOfState eos = TaitEos{1000, 20};
+  PressureForce pressureForce = PressureForce::Monaghan1992;
+  /// Kinematic viscosity nu [m^2/s] of the paper's viscosity force (eq. 14),
+  /// also used as wall friction against boundary particles. 0: no viscosity pass.
+  Real viscosity = 0;
+  Vec3 gravity = Vec3(0, 0, Real(-9.81));  ///< [m/s^2]
+  TimeStepLimits timeStep;
+  int reorderInterval = 25;                ///< steps between z-order sorts; 0 = never
+
+  Real supportRadius() const { return supportRadiusFactor * particleSpacing; }
+  Real particleMass() const { return restDensity * particleSpacing * particleSpacing * particleSpacing; }
+};
+
+}  // namespace sph

@@ -1,0 +1,48 @@
+#pragma once
+/// Flat (CSR) neighbour lists: the neighbours of query i are
+/// indices[offsets[i] .. offsets[i+1]).
+///
+///   offsets: [0, 3, 5, 9, ...]
+///   indices: [j j j | j j | j j j j | ...]
+///
+/// Built once per step and reused by every pass of that step (density,
+/// pressure, forces). Each query's neighbours come in the grid's fixed visiting
+/// order, so the lists, and every sum over them, are the same whatever the
+/// thread count.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sph/Executor.hpp"
+#include "sph/Real.hpp"
+#include "sph/UniformGrid.hpp"
+
+namespace sph {
+
+struct NeighborList {
+  std::vector<std::uint32_t> offsets{0};
+  std::vector<std::uint32_t> indices;
+
+  std::size_t queryCount() const { return offsets.size() - 1; }
+  std::size_t pairCount() const { return indices.size(); }
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return std::span<const std::uint32_t>(indices.data() + offsets[i], offsets[i + 1] - offsets[i]);
+  }
+};
+
+/// True when x_i and x_j interact: |x_i - x_j| < radius. The one definition
+/// that the search and its brute-force oracle share.
+inline bool withinRadius(const Vec3& xi, const Vec3& xj, Real radius2) { return (xi - xj).squaredNorm() < radius2; }
+
+/// Slightly enlarged cell size for a search radius, so that rounding in the
+/// cell coordinates can never push a neighbour two cells away.
+inline Real gridCellSizeFor(Real radius) { return radius * Real(1.0001); }
+
+/// For every query position, the points of `grid` (built over `points`) closer
+/// than `radius`. With `excludeSelf`, queries and points are the same set and
+/// i is not its own neighbour. `out` keeps its capacity between steps.
+void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> points, const UniformGrid& grid,
+                       Real radius, bool excludeSelf, const Executor& executor, NeighborList& out);
+
+}  // namespace sph

@@ -1,0 +1,138 @@
+#pragma once
+/// Structure-of-arrays particle storage with one registry of fields.
+///
+///   store ──┬── "id"        uint32  (stable: survives every reordering)
+///           ├── "position"  Vec3    ┐
+///           ├── "velocity"  Vec3    │ one contiguous std::vector per field,
+///           ├── "density"   Real    │ all of length size()
+///           └── ...                 ┘
+///
+/// Every per-particle array, scratch included, is registered here, so that
+/// applyPermutation() reorders all of them with one permutation (the z-order
+/// sort relies on this) and resize() keeps them the same length. A field is
+/// addressed by a typed handle returned at registration; looking up by name is
+/// for output and tests.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "sph/Real.hpp"
+
+namespace sph {
+
+/// Typed handle of a field registered in a ParticleStore.
+template <class T>
+struct FieldId {
+  std::size_t index = 0;
+};
+
+class ParticleStore {
+ public:
+  /// Type-erased view of one registered field.
+  class FieldBase {
+   public:
+    explicit FieldBase(std::string name) : m_name(std::move(name)) {}
+    virtual ~FieldBase() = default;
+    const std::string& name() const { return m_name; }
+    virtual const std::type_info& valueType() const = 0;
+    virtual void resize(std::size_t n) = 0;
+    /// Reorders so that new element k is old element newToOld[k].
+    virtual void permute(std::span<const std::uint32_t> newToOld) = 0;
+
+   private:
+    std::string m_name;
+  };
+
+  template <class T>
+  class Field final : public FieldBase {
+   public:
+    Field(std::string name, T initial) : FieldBase(std::move(name)), m_initial(initial) {}
+    const std::type_info& valueType() const override { return typeid(T); }
+    void resize(std::size_t n) override { m_values.resize(n, m_initial); }
+    void permute(std::span<const std::uint32_t> newToOld) override {
+      m_scratch.resize(m_values.size());
+      for (std::size_t k = 0; k < newToOld.size(); ++k) m_scratch[k] = m_values[newToOld[k]];
+      m_values.swap(m_scratch);
+    }
+    std::vector<T>& values() { return m_values; }
+    const std::vector<T>& values() const { return m_values; }
+
+   private:
+    T m_initial;
+    std::vector<T> m_values;
+    std::vector<T> m_scratch;
+  };
+
+  ParticleStore();
+  ParticleStore(const ParticleStore&) = delete;
+  ParticleStore& operator=(const ParticleStore&) = delete;
+  ParticleStore(ParticleStore&&) = default;
+  ParticleStore& operator=(ParticleStore&&) = default;
+
+  /// Registers a field; new and existing particles get `initial`.
+  /// Throws std::invalid_argument if the name is taken.
+  template <class T>
+  FieldId<T> addField(const std::string& name, T initial = T{}) {
+    if (findIndex(name)) throw std::invalid_argument("particle field '" + name + "' registered twice");
+    auto field = std::make_unique<Field<T>>(name, initial);
+    field->resize(m_size);
+    m_fields.push_back(std::move(field));
+    return FieldId<T>{m_fields.size() - 1};
+  }
+
+  template <class T>
+  std::span<T> get(FieldId<T> id) {
+    return std::span<T>(typed<T>(id.index).values());
+  }
+  template <class T>
+  std::span<const T> get(FieldId<T> id) const {
+    return std::span<const T>(typed<T>(id.index).values());
+  }
+
+  /// Handle of the field `name` if it exists with value type T.
+  template <class T>
+  std::optional<FieldId<T>> find(const std::string& name) const {
+    const auto index = findIndex(name);
+    if (!index || m_fields[*index]->valueType() != typeid(T)) return std::nullopt;
+    return FieldId<T>{*index};
+  }
+
+  std::size_t size() const { return m_size; }
+  const std::vector<std::unique_ptr<FieldBase>>& fields() const { return m_fields; }
+
+  /// Appends `count` particles (all fields at their initial values, fresh ids);
+  /// returns the index of the first new particle.
+  std::size_t append(std::size_t count);
+
+  /// Keeps the particles for which keep[i] is true, in order.
+  void compact(std::span<const bool> keep);
+
+  /// Reorders every registered field: new particle k is old particle newToOld[k].
+  /// newToOld must be a permutation of [0, size()).
+  void applyPermutation(std::span<const std::uint32_t> newToOld);
+
+  /// The stable particle ids (registered as field "id").
+  std::span<const std::uint32_t> ids() const { return get(m_idField); }
+
+ private:
+  template <class T>
+  Field<T>& typed(std::size_t index) const {
+    auto* field = dynamic_cast<Field<T>*>(m_fields.at(index).get());
+    if (!field) throw std::logic_error("particle field '" + m_fields[index]->name() + "' has another type");
+    return *field;
+  }
+  std::optional<std::size_t> findIndex(const std::string& name) const;
+
+  std::vector<std::unique_ptr<FieldBase>> m_fields;
+  std::size_t m_size = 0;
+  std::uint32_t m_nextId = 0;
+  FieldId<std::uint32_t> m_idField;
+};
+
+}  // namespace sph

@@ -1,0 +1,119 @@
+#pragma once
+/// The weakly compressible SPH loop (WCSPH, and the paper's classic EOS).
+///
+/// One step, in order (each a pass over the fluid particles):
+///   1. neighbours   every reorderInterval steps the fluid arrays are sorted in
+///                   z-order; the fluid is re-binned and the fluid-fluid and
+///                   fluid-boundary CSR lists are rebuilt (the static boundary
+///                   was binned once, at construction)
+///   2. density      rho_i = m W(0) + sum_j m W_ij + sum_b rho0 psi_b W_ib
+///   3. pressure     p_i = EOS(rho_i)
+///   4. forces       a_i = g + pressure + viscosity (fluid and boundary terms)
+///   5. time step    CFL, force and viscosity limits (FluidParameters.hpp)
+///   6. integrate    symplectic Euler: v += dt a, x += dt v
+///   7. guard        stops the run with a diagnosis if it blew up
+///
+/// Forces, as accelerations:
+///   pressure   Monaghan 1992 (default) or Mueller et al. 2003 eq. 10, see
+///              PressureForce in FluidParameters.hpp
+///   viscosity  a_i^v = nu sum_j m (v_j - v_i) / rho_j lap W_ij
+///                     + nu sum_b psi_b (0 - v_i) lap W_ib     (Mueller eq. 14)
+/// The boundary terms treat b as a fluid particle of mass rho0 psi_b with the
+/// mirrored pressure p_b = p_i (Akinci et al. 2012). Each pair term is
+/// antisymmetric, so momentum is conserved, and the reaction on boundary
+/// particle b is -m a_i(b) (boundaryForces()).
+///
+/// Thread-count independence: every per-particle sum runs over the CSR list in
+/// its fixed order on one thread, so results are bitwise the same for any
+/// number of threads.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "sph/BlowUpGuard.hpp"
+#include "sph/Executor.hpp"
+#include "sph/FluidParameters.hpp"
+#include "sph/NeighborList.hpp"
+#include "sph/ParticleStore.hpp"
+#include "sph/PhaseProfile.hpp"
+#include "sph/StaticBoundary.hpp"
+#include "sph/UniformGrid.hpp"
+
+namespace sph {
+
+class Simulation {
+ public:
+  /// Takes the fluid particles (at rest) and a boundary whose objects are
+  /// added; finalizes the boundary (volumes, grid). Throws
+  /// std::invalid_argument for impossible parameters.
+  Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions, StaticBoundary boundary,
+             const GuardSettings& guard, Executor executor);
+
+  /// Advances by one adaptive time step. Returns the violation, if the guard
+  /// found one; the state is then that of the failed step.
+  std::optional<GuardViolation> step();
+
+  double time() const { return m_time; }
+  std::uint64_t stepCount() const { return m_steps; }
+  Real lastTimeStep() const { return m_lastTimeStep; }
+
+  const FluidParameters& parameters() const { return m_parameters; }
+  const GuardSettings& guard() const { return m_guard; }
+  const Executor& executor() const { return m_executor; }
+  const PhaseProfile& profile() const { return m_profile; }
+  const StaticBoundary& boundary() const { return m_boundary; }
+  const NeighborList& fluidNeighbors() const { return m_fluidNeighbors; }
+  const NeighborList& boundaryNeighbors() const { return m_boundaryNeighbors; }
+
+  const ParticleStore& fluid() const { return m_fluid; }
+  std::size_t fluidCount() const { return m_fluid.size(); }
+  std::span<const Vec3> positions() const { return m_fluid.get(m_position); }
+  std::span<const Vec3> velocities() const { return m_fluid.get(m_velocity); }
+  std::span<const Vec3> accelerations() const { return m_fluid.get(m_acceleration); }
+  std::span<const Real> densities() const { return m_fluid.get(m_density); }
+  std::span<const Real> pressures() const { return m_fluid.get(m_pressure); }
+  Real particleMass() const { return m_mass; }
+
+  /// When on, every step also gathers the force the fluid exerts on each
+  /// boundary particle (boundaryForces()); off by default, since a scene with
+  /// only static walls needs it only to measure loads.
+  void setRecordBoundaryForces(bool on) { m_recordBoundaryForces = on; }
+  /// Force [N] on each boundary particle from the fluid in the last step.
+  std::span<const Vec3> boundaryForces() const { return m_boundaryForces; }
+
+ private:
+  void updateNeighbors();
+  void computeDensity();
+  void computePressure();
+  void computeAccelerations();
+  void computeBoundaryForces();
+  Real chooseTimeStep() const;
+  void integrate(Real dt);
+
+  FluidParameters m_parameters;
+  GuardSettings m_guard;
+  Executor m_executor;
+  AnyKernelSet m_kernels;
+  Real m_mass;
+
+  ParticleStore m_fluid;
+  FieldId<Vec3> m_position, m_velocity, m_acceleration;
+  FieldId<Real> m_density, m_pressure;
+
+  StaticBoundary m_boundary;
+  UniformGrid m_fluidGrid;
+  NeighborList m_fluidNeighbors;     // fluid i -> fluid j
+  NeighborList m_boundaryNeighbors;  // fluid i -> boundary b
+  NeighborList m_boundaryToFluid;    // boundary b -> fluid i (transpose), when recording
+  bool m_recordBoundaryForces = false;
+  std::vector<Vec3> m_boundaryForces;
+
+  double m_time = 0;
+  std::uint64_t m_steps = 0;
+  Real m_lastTimeStep = 0;
+  PhaseProfile m_profile;
+};
+
+}  // namespace sph

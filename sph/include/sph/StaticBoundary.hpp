@@ -1,0 +1,105 @@
+#pragma once
+/// Static boundary particles (tank walls, fixed obstacles), after
+/// N. Akinci, M. Ihmsen, G. Akinci, B. Solenthaler, M. Teschner,
+/// "Versatile rigid-fluid coupling for incompressible SPH", ACM TOG 31(4)
+/// (SIGGRAPH 2012) 62, doi:10.1145/2185520.2185558.
+///
+/// One layer of particles at spacing ~dx samples each wall. Each particle b
+/// carries the volume psi_b = lambda / sum_k W_bk over the boundary particles
+/// k (eq. 4, with the boundary's own particles only), so a sparse or dense
+/// sampling, and corners, contribute the right amount of "wall" to the fluid
+/// density: rho_i += rho0 psi_b W_ib (eq. 6).
+///
+/// Calibration lambda: eq. 4 alone (lambda = 1) lets one boundary layer stand
+/// for a whole half-space of fluid. With a compact support of 2 dx the fluid
+/// next to a wall misses only the layer that the boundary particles occupy, and
+/// eq. 4 overshoots it: on a flat wall psi_b = 1.43 dx^3 for the cubic spline,
+/// and still water starts 6 % over-dense at walls and 15 % in corners, which
+/// the Tait EOS turns into a pressure shock 15 times the hydrostatic one.
+/// lambda = dx^3 sum_{k>=1} S(k dx) * S(0) / S(dx), with S(d) the kernel summed over
+/// an infinite lattice plane at distance d, makes a flat wall sampled at dx
+/// contribute exactly the fluid layers it cuts off (psi_b = dx^3 for r_c = 2 dx).
+///
+/// The set is built once: positions never move, so its grid is binned once
+/// and never again. There is no velocity array (static means v = 0).
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sph/Real.hpp"
+#include "sph/UniformGrid.hpp"
+
+namespace sph {
+
+class StaticBoundary {
+ public:
+  /// Adds particles of one boundary object (a wall set, an obstacle); returns
+  /// the object's index.
+  std::uint32_t addObject(std::span<const Vec3> positions);
+
+  /// Computes psi_b with the density kernel `kernel` for fluid spacing
+  /// `particleSpacing`, and bins the particles with cell size `cellSize`.
+  /// Call once after the last addObject().
+  template <class Kernel>
+  void finalize(const Kernel& kernel, Real particleSpacing, Real cellSize);
+
+  std::size_t size() const { return m_positions.size(); }
+  std::size_t objectCount() const { return m_objectCount; }
+  std::span<const Vec3> positions() const { return m_positions; }
+  std::span<const Real> volumes() const { return m_volumes; }
+  std::span<const std::uint32_t> objects() const { return m_objects; }
+  const UniformGrid& grid() const { return m_grid; }
+  bool finalized() const { return m_finalized; }
+
+ private:
+  std::vector<Vec3> m_positions;
+  std::vector<Real> m_volumes;
+  std::vector<std::uint32_t> m_objects;
+  std::size_t m_objectCount = 0;
+  UniformGrid m_grid;
+  bool m_finalized = false;
+};
+
+/// The calibration lambda described above, from lattice sums of `kernel`.
+template <class Kernel>
+double flatWallVolumeCalibration(const Kernel& kernel, Real particleSpacing) {
+  const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
+  auto planeSum = [&](int layer) {  // S(layer dx), in 1/m^3
+    double sum = 0;
+    for (int a = -reach; a <= reach; ++a)
+      for (int b = -reach; b <= reach; ++b) {
+        const double r = particleSpacing * std::sqrt(double(a * a + b * b + layer * layer));
+        sum += kernel.value(static_cast<Real>(r));
+      }
+    return sum;
+  };
+  double missing = 0;
+  for (int k = 1; k <= reach; ++k) missing += planeSum(k);
+  const double s1 = planeSum(1);
+  // The fluid misses dx^3 * sum_k S(k); eq. 4 supplies S(dx) / S(0).
+  const double volume = double(particleSpacing) * particleSpacing * particleSpacing;
+  return s1 > 0 ? volume * missing * planeSum(0) / s1 : 1.0;
+}
+
+template <class Kernel>
+void StaticBoundary::finalize(const Kernel& kernel, Real particleSpacing, Real cellSize) {
+  m_grid.build(m_positions, cellSize);
+  const double lambda = flatWallVolumeCalibration(kernel, particleSpacing);
+  const Real radius2 = kernel.supportRadius() * kernel.supportRadius();
+  m_volumes.assign(m_positions.size(), Real(0));
+  for (std::size_t b = 0; b < m_positions.size(); ++b) {
+    const Vec3 xb = m_positions[b];
+    double sum = 0.0;  // includes k == b: W(0)
+    m_grid.forEachCandidate(xb, [&](std::uint32_t k) {
+      const Vec3 d = xb - m_positions[k];
+      const Real r2 = d.squaredNorm();
+      if (r2 < radius2) sum += kernel.value(std::sqrt(r2));
+    });
+    m_volumes[b] = static_cast<Real>(lambda / sum);  // Akinci 2012, eq. (4), calibrated
+  }
+  m_finalized = true;
+}
+
+}  // namespace sph

@@ -1,0 +1,272 @@
+#include "sph/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sph/ZOrder.hpp"
+
+namespace sph {
+
+namespace {
+
+void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+void validate(const FluidParameters& p) {
+  require(p.restDensity > 0, "rest density must be positive");
+  require(p.particleSpacing > 0, "particle spacing dx must be positive");
+  require(p.supportRadiusFactor >= 1 && p.supportRadiusFactor <= 4, "support radius factor must lie in [1, 4]");
+  require(p.viscosity >= 0, "viscosity must not be negative");
+  require(soundSpeed(p.eos) > 0, "the equation of state needs a positive stiffness / speed of sound");
+  require(p.gravity.allFinite(), "gravity must be finite");
+  const auto& t = p.timeStep;
+  require(t.cfl > 0 && t.cfl <= 1, "CFL factor must lie in (0, 1]");
+  require(t.force > 0 && t.force <= 1, "force time-step factor must lie in (0, 1]");
+  require(t.viscous > 0 && t.viscous <= 1, "viscous time-step factor must lie in (0, 1]");
+  require(t.maxTimeStep > 0, "maximum time step must be positive");
+  require(p.reorderInterval >= 0, "reorder interval must not be negative");
+}
+
+}  // namespace
+
+Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions,
+                       StaticBoundary boundary, const GuardSettings& guard, Executor executor)
+    : m_parameters(parameters),
+      m_guard(guard),
+      m_executor(executor),
+      m_kernels(makeKernelSet(parameters.kernel, parameters.supportRadius())),
+      m_mass(parameters.particleMass()),
+      m_boundary(std::move(boundary)) {
+  validate(m_parameters);
+  require(!fluidPositions.empty(), "the scene has no fluid particles");
+  m_position = m_fluid.addField<Vec3>("position", Vec3::Zero());
+  m_velocity = m_fluid.addField<Vec3>("velocity", Vec3::Zero());
+  m_acceleration = m_fluid.addField<Vec3>("acceleration", Vec3::Zero());
+  m_density = m_fluid.addField<Real>("density", m_parameters.restDensity);
+  m_pressure = m_fluid.addField<Real>("pressure", Real(0));
+  m_fluid.append(fluidPositions.size());
+  std::copy(fluidPositions.begin(), fluidPositions.end(), m_fluid.get(m_position).begin());
+
+  const Real cellSize = gridCellSizeFor(m_parameters.supportRadius());
+  if (!m_boundary.finalized())
+    std::visit([&](const auto& kernels) { m_boundary.finalize(kernels.density, m_parameters.particleSpacing, cellSize); }, m_kernels);
+}
+
+std::optional<GuardViolation> Simulation::step() {
+  updateNeighbors();
+  computeDensity();
+  {
+    ScopedPhaseTimer timer(m_profile, Phase::Guard);
+    if (auto violation = checkDensity(m_guard, m_parameters.restDensity, densities(), m_fluid.ids(), m_executor))
+      return violation;
+  }
+  computePressure();
+  computeAccelerations();
+  if (m_recordBoundaryForces) computeBoundaryForces();
+  const Real dt = chooseTimeStep();
+  if (auto violation = checkTimeStep(m_guard, dt)) return violation;
+  integrate(dt);
+  m_lastTimeStep = dt;
+  m_time += dt;
+  ++m_steps;
+  ScopedPhaseTimer timer(m_profile, Phase::Guard);
+  return checkKinematics(m_guard, positions(), velocities(), m_fluid.ids(), m_executor);
+}
+
+void Simulation::updateNeighbors() {
+  ScopedPhaseTimer timer(m_profile, Phase::NeighborSearch);
+  const Real radius = m_parameters.supportRadius();
+  const Real cellSize = gridCellSizeFor(radius);
+  if (m_parameters.reorderInterval > 0 && m_steps % static_cast<std::uint64_t>(m_parameters.reorderInterval) == 0)
+    m_fluid.applyPermutation(zOrderPermutation(positions(), cellSize));
+  const auto x = positions();
+  m_fluidGrid.build(x, cellSize);
+  buildNeighborList(x, x, m_fluidGrid, radius, true, m_executor, m_fluidNeighbors);
+  buildNeighborList(x, m_boundary.positions(), m_boundary.grid(), radius, false, m_executor, m_boundaryNeighbors);
+}
+
+void Simulation::computeDensity() {
+  ScopedPhaseTimer timer(m_profile, Phase::Density);
+  const Vec3* x = positions().data();
+  const Vec3* xb = m_boundary.positions().data();
+  const Real* psi = m_boundary.volumes().data();
+  Real* rho = m_fluid.get(m_density).data();
+  const Real m = m_mass;
+  const Real rho0 = m_parameters.restDensity;
+  std::visit(
+      [&](const auto& kernels) {
+        const auto& w = kernels.density;
+        const Real self = m * w.value(Real(0));
+        m_executor.forEach(m_fluid.size(), [&](std::size_t i) {
+          const Vec3 xi = x[i];
+          Real fluidSum = 0;
+          for (const std::uint32_t j : m_fluidNeighbors.of(i)) fluidSum += w.value((xi - x[j]).norm());
+          Real boundarySum = 0;
+          for (const std::uint32_t b : m_boundaryNeighbors.of(i)) boundarySum += psi[b] * w.value((xi - xb[b]).norm());
+          rho[i] = self + m * fluidSum + rho0 * boundarySum;  // Akinci et al. 2012, eq. (6)
+        });
+      },
+      m_kernels);
+}
+
+void Simulation::computePressure() {
+  ScopedPhaseTimer timer(m_profile, Phase::Pressure);
+  const Real* rho = densities().data();
+  Real* p = m_fluid.get(m_pressure).data();
+  std::visit([&](const auto& eos) { m_executor.forEach(m_fluid.size(), [&](std::size_t i) { p[i] = eos.pressure(rho[i]); }); },
+             m_parameters.eos);
+}
+
+namespace {
+
+/// Pair and boundary coefficients of the two pressure-force forms:
+///   a_i^p = -sum_j pair(i, j) grad W_ij - wall(i) sum_b psi_b grad W_ib
+/// The boundary particle is a mirror of i: mass rho0 psi_b, pressure p_i.
+struct MonaghanPressure {
+  Real mass, restDensity;
+  Real pair(Real pi, Real rhoi, Real pj, Real rhoj) const { return mass * (pi / (rhoi * rhoi) + pj / (rhoj * rhoj)); }
+  Real wall(Real pi, Real rhoi) const { return Real(2) * restDensity * pi / (rhoi * rhoi); }
+};
+struct MullerPressure {
+  Real mass, restDensity;
+  Real pair(Real pi, Real rhoi, Real pj, Real rhoj) const { return mass * Real(0.5) * (pi + pj) / (rhoj * rhoi); }
+  Real wall(Real pi, Real rhoi) const { return pi / rhoi; }
+};
+
+template <class Body>
+void withPressureForm(const FluidParameters& parameters, Real mass, Body&& body) {
+  if (parameters.pressureForce == PressureForce::Muller2003)
+    body(MullerPressure{mass, parameters.restDensity});
+  else
+    body(MonaghanPressure{mass, parameters.restDensity});
+}
+
+}  // namespace
+
+void Simulation::computeAccelerations() {
+  ScopedPhaseTimer timer(m_profile, Phase::Forces);
+  const Vec3* x = positions().data();
+  const Vec3* v = velocities().data();
+  const Real* rho = densities().data();
+  const Real* p = pressures().data();
+  const Vec3* xb = m_boundary.positions().data();
+  const Real* psi = m_boundary.volumes().data();
+  Vec3* a = m_fluid.get(m_acceleration).data();
+  const Real m = m_mass;
+  const Real nu = m_parameters.viscosity;
+  const Vec3 g = m_parameters.gravity;
+  auto run = [&](const auto& kernels, const auto& pressure, auto withViscosity) {
+    constexpr bool kViscous = decltype(withViscosity)::value;
+    const auto& gradW = kernels.gradient;
+    const auto& viscW = kernels.viscosity;
+    m_executor.forEach(m_fluid.size(), [&](std::size_t i) {
+      const Vec3 xi = x[i];
+      const Vec3 vi = v[i];
+      const Real pi = p[i];
+      const Real rhoi = rho[i];
+      Vec3 pressureSum = Vec3::Zero();   // sum_j pair(i, j) grad W_ij
+      Vec3 viscositySum = Vec3::Zero();  // sum_j m (v_j - v_i) / rho_j lap W_ij
+      for (const std::uint32_t j : m_fluidNeighbors.of(i)) {
+        const Vec3 rij = xi - x[j];
+        const Real r = rij.norm();
+        pressureSum += pressure.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
+        if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / rho[j]) * (v[j] - vi);
+      }
+      Vec3 wallGradientSum = Vec3::Zero();  // sum_b psi_b grad W_ib
+      Real wallLaplacianSum = 0;            // sum_b psi_b lap W_ib
+      for (const std::uint32_t b : m_boundaryNeighbors.of(i)) {
+        const Vec3 rib = xi - xb[b];
+        const Real r = rib.norm();
+        wallGradientSum += psi[b] * gradW.gradient(rib, r);
+        if constexpr (kViscous) wallLaplacianSum += psi[b] * viscW.laplacian(r);
+      }
+      Vec3 ai = g - pressureSum - pressure.wall(pi, rhoi) * wallGradientSum;
+      if constexpr (kViscous) ai += nu * (m * viscositySum - wallLaplacianSum * vi);  // eq. (14)
+      a[i] = ai;
+    });
+  };
+  std::visit(
+      [&](const auto& kernels) {
+        withPressureForm(m_parameters, m, [&](const auto& pressure) {
+          if (nu > 0)
+            run(kernels, pressure, std::true_type{});
+          else
+            run(kernels, pressure, std::false_type{});
+        });
+      },
+      m_kernels);
+}
+
+void Simulation::computeBoundaryForces() {
+  ScopedPhaseTimer timer(m_profile, Phase::BoundaryForces);
+  // Transpose the fluid -> boundary lists (a counting sort over the pairs, in
+  // fluid order), then gather per boundary particle: no scatter, no atomics.
+  const std::size_t nb = m_boundary.size();
+  auto& t = m_boundaryToFluid;
+  t.offsets.assign(nb + 1, 0);
+  for (const std::uint32_t b : m_boundaryNeighbors.indices) ++t.offsets[b + 1];
+  for (std::size_t b = 0; b < nb; ++b) t.offsets[b + 1] += t.offsets[b];
+  t.indices.resize(m_boundaryNeighbors.pairCount());
+  std::vector<std::uint32_t> fill(t.offsets.begin(), t.offsets.end() - 1);
+  for (std::size_t i = 0; i < m_fluid.size(); ++i)
+    for (const std::uint32_t b : m_boundaryNeighbors.of(i)) t.indices[fill[b]++] = static_cast<std::uint32_t>(i);
+
+  const Vec3* x = positions().data();
+  const Vec3* v = velocities().data();
+  const Real* rho = densities().data();
+  const Real* p = pressures().data();
+  const Vec3* xb = m_boundary.positions().data();
+  const Real* psi = m_boundary.volumes().data();
+  const Real m = m_mass;
+  const Real nu = m_parameters.viscosity;
+  m_boundaryForces.resize(nb);
+  std::visit(
+      [&](const auto& kernels) {
+        withPressureForm(m_parameters, m, [&](const auto& pressure) {
+          m_executor.forEach(nb, [&](std::size_t b) {
+            Vec3 force = Vec3::Zero();
+            for (const std::uint32_t i : t.of(b)) {
+              const Vec3 rib = x[i] - xb[b];
+              const Real r = rib.norm();
+              // Reaction -m a_i(b) of the pressure and friction terms above.
+              force += (m * pressure.wall(p[i], rho[i]) * psi[b]) * kernels.gradient.gradient(rib, r);
+              if (nu > 0) force += (m * nu * psi[b] * kernels.viscosity.laplacian(r)) * v[i];
+            }
+            m_boundaryForces[b] = force;
+          });
+        });
+      },
+      m_kernels);
+}
+
+Real Simulation::chooseTimeStep() const {
+  const auto& limits = m_parameters.timeStep;
+  const Real h = Real(0.5) * m_parameters.supportRadius();
+  const auto v = velocities();
+  const auto a = accelerations();
+  const Real vMax = static_cast<Real>(
+      std::sqrt(m_executor.reduceMax(v.size(), 0.0, [&](std::size_t i) { return v[i].squaredNorm(); })));
+  const Real aMax = static_cast<Real>(
+      std::sqrt(m_executor.reduceMax(a.size(), 0.0, [&](std::size_t i) { return a[i].squaredNorm(); })));
+  Real dt = limits.maxTimeStep;
+  dt = std::min(dt, limits.cfl * h / (soundSpeed(m_parameters.eos) + vMax));
+  if (aMax > 0) dt = std::min(dt, limits.force * std::sqrt(h / aMax));
+  if (m_parameters.viscosity > 0) dt = std::min(dt, limits.viscous * h * h / m_parameters.viscosity);
+  return dt;
+}
+
+void Simulation::integrate(Real dt) {
+  ScopedPhaseTimer timer(m_profile, Phase::Integration);
+  Vec3* x = m_fluid.get(m_position).data();
+  Vec3* v = m_fluid.get(m_velocity).data();
+  const Vec3* a = accelerations().data();
+  m_executor.forEach(m_fluid.size(), [&](std::size_t i) {
+    v[i] += dt * a[i];  // symplectic Euler: velocity first,
+    x[i] += dt * v[i];  // then position with the new velocity
+  });
+}
+
+}  // namespace sph

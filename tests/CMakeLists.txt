@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# One executable per label; ctest -L <label> runs a layer's tests.
+function(sph_test_suite name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE scene_common coupling output GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/sph/src ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sph_test_suite(unit_tests unit
+  unit/KernelTests.cpp
+  unit/NeighborSearchTests.cpp
+  unit/ParticleStoreTests.cpp
+  unit/EquationOfStateTests.cpp
+  unit/BoundaryTests.cpp
+)
+sph_test_suite(fluid_tests fluid
+  fluid/HydrostaticTankTests.cpp
+)
+
+# The fluid core must never depend on Bullet or VTK.
+add_test(NAME sph_core_has_no_bullet_or_vtk
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/sph -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsolation.cmake)
+set_tests_properties(sph_core_has_no_bullet_or_vtk PROPERTIES LABELS unit)

@@ -1,0 +1,94 @@
+// Boundary sampling and Akinci volumes: a fluid block resting in a tank starts
+// at the lattice's own density, with no shock from the walls.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <tuple>
+
+#include "sph/BoxSampling.hpp"
+#include "sph/Simulation.hpp"
+
+namespace sph {
+namespace {
+
+TEST(BoxSampling, TankWallsAreOneLayerHalfASpacingOutsideWithoutDuplicates) {
+  const Real dx = Real(0.05);
+  const Aabb inner{Vec3::Zero(), Vec3(0.5, 0.3, 0.4)};
+  const auto walls = sampleTankWalls(inner, dx);
+  std::set<std::tuple<long, long, long>> seen;
+  for (const auto& p : walls) {
+    EXPECT_FALSE(inner.contains(p));
+    const auto key = std::make_tuple(std::lround(p.x() / dx * 2), std::lround(p.y() / dx * 2), std::lround(p.z() / dx * 2));
+    EXPECT_TRUE(seen.insert(key).second) << "duplicate at " << p.transpose();
+    // each particle lies dx/2 outside a wall or the floor
+    const Real out = std::max({inner.lower.x() - p.x(), p.x() - inner.upper.x(), inner.lower.y() - p.y(),
+                               p.y() - inner.upper.y(), inner.lower.z() - p.z()});
+    EXPECT_NEAR(out, dx / 2, 1e-5);
+  }
+  // floor (10+2) x (6+2) plus walls 8 layers high around a 10 x 6 floor.
+  EXPECT_EQ(walls.size(), 12u * 8u + 8u * (2u * 8u + 2u * 10u));
+}
+
+TEST(BoxSampling, BoxSurfaceHasOnlySurfaceParticles) {
+  const Aabb box{Vec3(-0.1, -0.1, 0), Vec3(0.1, 0.1, 0.3)};
+  const auto points = sampleBoxSurface(box, Real(0.02));
+  EXPECT_EQ(points.size(), 10u * 10u * 15u - 8u * 8u * 13u);
+  for (const auto& p : points) EXPECT_TRUE(box.contains(p));
+}
+
+class RestingBlock : public ::testing::TestWithParam<KernelChoice> {};
+
+TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {
+  // Given a block of fluid filling the bottom of a tank, at rest
+  FluidParameters parameters;
+  parameters.particleSpacing = Real(0.02);
+  parameters.kernel = GetParam();
+  const Aabb inner{Vec3::Zero(), Vec3(0.2, 0.16, 0.3)};
+  const auto fluid = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(0.2, 0.16, 0.12)}, parameters.particleSpacing);
+  StaticBoundary boundary;
+  boundary.addObject(sampleTankWalls(inner, parameters.particleSpacing));
+  GuardSettings guard;
+  guard.domain = Aabb{Vec3::Constant(-1), Vec3::Constant(1)};
+  Simulation simulation(parameters, fluid, std::move(boundary), guard, Executor(2));
+  // When the first step computes the density
+  ASSERT_FALSE(simulation.step().has_value());
+  // Then the interior density is the kernel's lattice sum (rho0 up to the
+  // kernel's own lattice error at r_c = 2 dx), a particle on the floor gets
+  // the same, and no particle next to walls or corners is compressed beyond
+  // it: the calibrated boundary volumes replace exactly the fluid the walls cut
+  // off (uncalibrated, eq. 4 gives +6 % on the floor and +15 % in corners).
+  const auto rho = simulation.densities();
+  const auto& x0 = fluid;  // initial positions, indexed by particle id
+  const Real dx = parameters.particleSpacing;
+  double latticeSum = 0;
+  std::visit(
+      [&](const auto& kernels) {
+        for (int i = -3; i <= 3; ++i)
+          for (int j = -3; j <= 3; ++j)
+            for (int k = -3; k <= 3; ++k)
+              latticeSum += kernels.density.value(dx * std::sqrt(Real(i * i + j * j + k * k))) * dx * dx * dx;
+      },
+      makeKernelSet(parameters.kernel, parameters.supportRadius()));
+  double maxRatio = 0;
+  for (const Real r : rho) maxRatio = std::max(maxRatio, double(r) / 1000.0);
+  EXPECT_LT(maxRatio, latticeSum + 2e-3);
+  double floorRatio = 0, interiorRatio = 0;
+  const auto ids = simulation.fluid().ids();
+  for (std::size_t k = 0; k < rho.size(); ++k) {
+    const Vec3& x = x0[ids[k]];
+    if ((x - Vec3(0.11, 0.09, 0.01)).norm() < Real(1e-3)) floorRatio = rho[k] / 1000.0;
+    if ((x - Vec3(0.11, 0.09, 0.07)).norm() < Real(1e-3)) interiorRatio = rho[k] / 1000.0;
+  }
+  ASSERT_GT(interiorRatio, 0.9);
+  EXPECT_NEAR(interiorRatio, latticeSum, 1e-4);
+  EXPECT_NEAR(floorRatio, interiorRatio, 2e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllKernels, RestingBlock,
+                         ::testing::Values(KernelChoice::CubicSpline, KernelChoice::WendlandC2, KernelChoice::Muller2003));
+
+}  // namespace
+}  // namespace sph
