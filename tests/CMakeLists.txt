@@ -1,11 +1,18 @@
 include(GoogleTest)
 
 # One executable per label; ctest -L <label> runs a layer's tests.
+# Tests of label `fluid` run on 2 threads: ctest reserves 2 processors for
+# each, so that `ctest -j2` never oversubscribes the cores (OpenMP threads
+# that wait for a core spin and slow both tests several times over).
 function(sph_test_suite name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE scene_common coupling output GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/sph/src ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  set(processors 1)
+  if(label STREQUAL "fluid")
+    set(processors 2)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} PROCESSORS ${processors} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 sph_test_suite(unit_tests unit

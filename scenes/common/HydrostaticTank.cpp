@@ -120,7 +120,6 @@ HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double 
                                   double averagingWindow,
                                   const std::function<void(const HydrostaticSample&)>& onSample) {
   Simulation& sim = tank.simulation;
-  sim.setRecordBoundaryForces(true);
   HydrostaticRun run;
   const Real g = -sim.parameters().gravity.z();
   run.expectedBottomPressure = double(sim.parameters().restDensity) * g * tank.waterDepth;
@@ -139,11 +138,16 @@ HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double 
     ++averaged;
   };
   while (sim.time() < endTime) {
+    // The floor load needs the boundary forces of the sampled step: record
+    // them from about one step before a sample is due (and until it is taken).
+    sim.setRecordBoundaryForces(sim.time() + 1.5 * sim.lastTimeStep() >= std::min(nextSample, endTime));
     if (auto failure = sim.step()) {
       run.failure = failure;
       break;
     }
-    if (sim.time() >= nextSample || sim.time() >= endTime) {
+    const bool due = sim.time() >= nextSample || sim.time() >= endTime;
+    if (due && sim.boundaryForcesStep() != sim.stepCount()) continue;  // record it next step
+    if (due) {
       const HydrostaticSample s = measureHydrostatics(tank);
       run.samples.push_back(s);
       run.maxKineticEnergy = std::max(run.maxKineticEnergy, s.kineticEnergy);

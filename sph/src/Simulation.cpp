@@ -240,6 +240,7 @@ void Simulation::computeBoundaryForces() {
         });
       },
       m_kernels);
+  m_boundaryForcesStep = m_steps + 1;  // the step being taken
 }
 
 Real Simulation::chooseTimeStep() const {

@@ -80,8 +80,10 @@ class Simulation {
   /// boundary particle (boundaryForces()); off by default, since a scene with
   /// only static walls needs it only to measure loads.
   void setRecordBoundaryForces(bool on) { m_recordBoundaryForces = on; }
-  /// Force [N] on each boundary particle from the fluid in the last step.
+  /// Force [N] on each boundary particle from the fluid, as of the step
+  /// boundaryForcesStep() (the steps counted by stepCount(), 1 = the first).
   std::span<const Vec3> boundaryForces() const { return m_boundaryForces; }
+  std::uint64_t boundaryForcesStep() const { return m_boundaryForcesStep; }
 
  private:
   void updateNeighbors();
@@ -109,6 +111,7 @@ class Simulation {
   NeighborList m_boundaryToFluid;    // boundary b -> fluid i (transpose), when recording
   bool m_recordBoundaryForces = false;
   std::vector<Vec3> m_boundaryForces;
+  std::uint64_t m_boundaryForcesStep = 0;
 
   double m_time = 0;
   std::uint64_t m_steps = 0;
