@@ -87,5 +87,10 @@ int main(int argc, char** argv) {
               100 * 1.5 * expected / (double(sim.parameters().restDensity) * tank->soundSpeed * tank->soundSpeed));
   std::printf("steps %llu, wall %.2f s, %.3g particle-updates/s\n", static_cast<unsigned long long>(sim.stepCount()),
               run.wallSeconds, updates / run.wallSeconds);
+  std::printf("time per phase:");
+  const PhaseProfile& profile = sim.profile();
+  for (std::size_t k = 0; k < kPhaseNames.size(); ++k)
+    std::printf(" %s %.1f %%", std::string(kPhaseNames[k]).c_str(), 100 * profile.seconds[k] / run.wallSeconds);
+  std::printf("\n");
   return 0;
 }

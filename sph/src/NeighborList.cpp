@@ -16,11 +16,15 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
   // Each thread gathers the lists of a contiguous chunk of queries into its
   // own buffer; the buffers are then concatenated in chunk order.
   const int chunks = executor.threads();
-  std::vector<std::vector<std::uint32_t>> buffers(static_cast<std::size_t>(chunks));
+  auto& buffers = out.chunkBuffers;
+  buffers.resize(static_cast<std::size_t>(chunks));
   executor.forEachChunk(n, [&](int chunk, std::size_t begin, std::size_t end) {
-    auto& buffer = buffers[static_cast<std::size_t>(chunk)];
+    // Work on a vector whose header lives on this thread's stack: the headers
+    // in `buffers` share cache lines, and updating them on every push_back
+    // from two threads made the search slower on two threads than on one.
+    std::vector<std::uint32_t> buffer;
+    buffer.swap(buffers[static_cast<std::size_t>(chunk)]);
     buffer.clear();
-    buffer.reserve((end - begin) * 40);
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3 xi = queries[i];
       grid.forEachCandidate(xi, [&](std::uint32_t j) {
@@ -29,6 +33,7 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
       });
       out.offsets[i + 1] = static_cast<std::uint32_t>(buffer.size());  // local count, fixed below
     }
+    buffer.swap(buffers[static_cast<std::size_t>(chunk)]);
   });
   std::vector<std::size_t> chunkBase(static_cast<std::size_t>(chunks) + 1, 0);
   for (int c = 0; c < chunks; ++c) chunkBase[c + 1] = chunkBase[c] + buffers[c].size();

@@ -23,6 +23,9 @@ namespace sph {
 struct NeighborList {
   std::vector<std::uint32_t> offsets{0};
   std::vector<std::uint32_t> indices;
+  /// Per-thread gather buffers, kept between builds so that a step does not
+  /// allocate (and first-touch) megabytes of fresh memory.
+  std::vector<std::vector<std::uint32_t>> chunkBuffers;
 
   std::size_t queryCount() const { return offsets.size() - 1; }
   std::size_t pairCount() const { return indices.size(); }
