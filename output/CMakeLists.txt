@@ -1,4 +1,9 @@
-# Writers of simulation results: VTK files for ParaView, CSV probes, JSON summary.
-add_library(output src/AtomicFile.cpp)
+# Writers of simulation results: VTK files for ParaView, CSV tables, atomic writes.
+add_library(output
+  src/AtomicFile.cpp
+  src/CsvTable.cpp
+  src/ParticleFrameWriter.cpp
+  src/PvdSeries.cpp
+)
 target_include_directories(output PUBLIC include)
 target_link_libraries(output PUBLIC sph PRIVATE ${VTK_LIBRARIES})

@@ -9,6 +9,7 @@ add_library(sph
   src/Simulation.cpp
   src/BlowUpGuard.cpp
   src/FluidDiagnostics.cpp
+  src/FluidSampler.cpp
 )
 target_include_directories(sph PUBLIC include PRIVATE src)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -20,6 +20,7 @@ void validate(const FluidParameters& p) {
   require(p.particleSpacing > 0, "particle spacing dx must be positive");
   require(p.supportRadiusFactor >= 1 && p.supportRadiusFactor <= 4, "support radius factor must lie in [1, 4]");
   require(p.viscosity >= 0, "viscosity must not be negative");
+  require(std::isfinite(p.wallViscosity), "wall viscosity must be finite");
   require(soundSpeed(p.eos) > 0, "the equation of state needs a positive stiffness / speed of sound");
   require(p.gravity.allFinite(), "gravity must be finite");
   const auto& t = p.timeStep;
@@ -157,7 +158,9 @@ void Simulation::computeAccelerations() {
   Vec3* a = m_fluid.get(m_acceleration).data();
   const Real m = m_mass;
   const Real nu = m_parameters.viscosity;
+  const Real nuWall = m_parameters.effectiveWallViscosity();
   const Vec3 g = m_parameters.gravity;
+  const WallRepulsion repulsion = wallRepulsion();
   auto run = [&](const auto& kernels, const auto& pressure, auto withViscosity) {
     constexpr bool kViscous = decltype(withViscosity)::value;
     const auto& gradW = kernels.gradient;
@@ -177,21 +180,23 @@ void Simulation::computeAccelerations() {
       }
       Vec3 wallGradientSum = Vec3::Zero();  // sum_b psi_b grad W_ib
       Real wallLaplacianSum = 0;            // sum_b psi_b lap W_ib
+      Vec3 repulsionSum = Vec3::Zero();     // sum_b (1 - r/dx)^2 / r x_ib
       for (const std::uint32_t b : m_boundaryNeighbors.of(i)) {
         const Vec3 rib = xi - xb[b];
         const Real r = rib.norm();
         wallGradientSum += psi[b] * gradW.gradient(rib, r);
         if constexpr (kViscous) wallLaplacianSum += psi[b] * viscW.laplacian(r);
+        repulsionSum += repulsion.weight(r) * rib;
       }
-      Vec3 ai = g - pressureSum - pressure.wall(pi, rhoi) * wallGradientSum;
-      if constexpr (kViscous) ai += nu * (m * viscositySum - wallLaplacianSum * vi);  // eq. (14)
+      Vec3 ai = g - pressureSum - pressure.wall(pi, rhoi) * wallGradientSum + repulsion.strength * repulsionSum;
+      if constexpr (kViscous) ai += nu * m * viscositySum - nuWall * wallLaplacianSum * vi;  // eq. (14)
       a[i] = ai;
     });
   };
   std::visit(
       [&](const auto& kernels) {
         withPressureForm(m_parameters, m, [&](const auto& pressure) {
-          if (nu > 0)
+          if (nu > 0 || nuWall > 0)
             run(kernels, pressure, std::true_type{});
           else
             run(kernels, pressure, std::false_type{});
@@ -221,7 +226,8 @@ void Simulation::computeBoundaryForces() {
   const Vec3* xb = m_boundary.positions().data();
   const Real* psi = m_boundary.volumes().data();
   const Real m = m_mass;
-  const Real nu = m_parameters.viscosity;
+  const Real nuWall = m_parameters.effectiveWallViscosity();
+  const WallRepulsion repulsion = wallRepulsion();
   m_boundaryForces.resize(nb);
   std::visit(
       [&](const auto& kernels) {
@@ -233,7 +239,8 @@ void Simulation::computeBoundaryForces() {
               const Real r = rib.norm();
               // Reaction -m a_i(b) of the pressure and friction terms above.
               force += (m * pressure.wall(p[i], rho[i]) * psi[b]) * kernels.gradient.gradient(rib, r);
-              if (nu > 0) force += (m * nu * psi[b] * kernels.viscosity.laplacian(r)) * v[i];
+              if (nuWall > 0) force += (m * nuWall * psi[b] * kernels.viscosity.laplacian(r)) * v[i];
+              force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
             }
             m_boundaryForces[b] = force;
           });
@@ -241,6 +248,12 @@ void Simulation::computeBoundaryForces() {
       },
       m_kernels);
   m_boundaryForcesStep = m_steps + 1;  // the step being taken
+}
+
+Simulation::WallRepulsion Simulation::wallRepulsion() const {
+  const Real c = soundSpeed(m_parameters.eos);
+  return WallRepulsion{m_parameters.wallRepulsion ? c * c / m_parameters.particleSpacing : Real(0),
+                       m_parameters.particleSpacing};
 }
 
 Real Simulation::chooseTimeStep() const {
@@ -255,7 +268,8 @@ Real Simulation::chooseTimeStep() const {
   Real dt = limits.maxTimeStep;
   dt = std::min(dt, limits.cfl * h / (soundSpeed(m_parameters.eos) + vMax));
   if (aMax > 0) dt = std::min(dt, limits.force * std::sqrt(h / aMax));
-  if (m_parameters.viscosity > 0) dt = std::min(dt, limits.viscous * h * h / m_parameters.viscosity);
+  const Real nuMax = std::max(m_parameters.viscosity, m_parameters.effectiveWallViscosity());
+  if (nuMax > 0) dt = std::min(dt, limits.viscous * h * h / nuMax);
   return dt;
 }
 

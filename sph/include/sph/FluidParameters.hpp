@@ -41,15 +41,23 @@ struct FluidParameters {
   KernelChoice kernel = KernelChoice::CubicSpline;
   EquationOfState eos = TaitEos{1000, 20};
   PressureForce pressureForce = PressureForce::Monaghan1992;
-  /// Kinematic viscosity nu [m^2/s] of the paper's viscosity force (eq. 14),
-  /// also used as wall friction against boundary particles. 0: no viscosity pass.
+  /// Kinematic viscosity nu [m^2/s] of the paper's viscosity force (eq. 14)
+  /// between fluid particles. 0 (and wallViscosity 0): no viscosity pass.
   Real viscosity = 0;
+  /// The same force against boundary particles (wall friction) [m^2/s]; 0
+  /// makes walls free-slip. Negative: the same as `viscosity`.
+  Real wallViscosity = -1;
+  /// Short-range wall repulsion (see Simulation.hpp): keeps fluid particles
+  /// that carry no pressure (Tait clamps it to 0 below rho0: splashes, thin
+  /// films) from sliding through the single boundary layer.
+  bool wallRepulsion = true;
   Vec3 gravity = Vec3(0, 0, Real(-9.81));  ///< [m/s^2]
   TimeStepLimits timeStep;
   int reorderInterval = 25;                ///< steps between z-order sorts; 0 = never
 
   Real supportRadius() const { return supportRadiusFactor * particleSpacing; }
   Real particleMass() const { return restDensity * particleSpacing * particleSpacing * particleSpacing; }
+  Real effectiveWallViscosity() const { return wallViscosity < 0 ? viscosity : wallViscosity; }
 };
 
 }  // namespace sph

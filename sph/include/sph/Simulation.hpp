@@ -17,9 +17,17 @@
 ///   pressure   Monaghan 1992 (default) or Mueller et al. 2003 eq. 10, see
 ///              PressureForce in FluidParameters.hpp
 ///   viscosity  a_i^v = nu sum_j m (v_j - v_i) / rho_j lap W_ij
-///                     + nu sum_b psi_b (0 - v_i) lap W_ib     (Mueller eq. 14)
+///                     + nu_wall sum_b psi_b (0 - v_i) lap W_ib (Mueller eq. 14)
+///   repulsion  a_i^r = sum_b c^2 (1 - r/dx)^2 / (r dx) x_ib,  r = |x_ib| < dx
 /// The boundary terms treat b as a fluid particle of mass rho0 psi_b with the
-/// mirrored pressure p_b = p_i (Akinci et al. 2012). Each pair term is
+/// mirrored pressure p_b = p_i (Akinci et al. 2012). The pressure term alone
+/// lets a particle whose density is below rho0 (p = 0 with Tait) drift into
+/// the wall layer, where the layer's own gradient is tangential, and through
+/// it (measured: the dam break leaked at alpha <= 0.05). The repulsion, a
+/// smooth short-range variant of Monaghan 1994's boundary force (J. Comput.
+/// Phys. 110, 399-406), is zero beyond dx, so fluid resting at its lattice
+/// spacing from the wall never feels it; at half a spacing it stops a particle
+/// arriving at 0.3 c. Each pair term is
 /// antisymmetric, so momentum is conserved, and the reaction on boundary
 /// particle b is -m a_i(b) (boundaryForces()).
 ///
@@ -86,6 +94,18 @@ class Simulation {
   std::uint64_t boundaryForcesStep() const { return m_boundaryForcesStep; }
 
  private:
+  /// a^r = strength * weight(r) * x_ib with weight = (1 - r/range)^2 / r.
+  struct WallRepulsion {
+    Real strength;  ///< c^2 / dx [m/s^2 per m], 0 when off
+    Real range;     ///< dx [m]
+    Real weight(Real r) const {
+      if (r >= range || r <= Real(0)) return Real(0);
+      const Real s = Real(1) - r / range;
+      return s * s / r;
+    }
+  };
+  WallRepulsion wallRepulsion() const;
+
   void updateNeighbors();
   void computeDensity();
   void computePressure();

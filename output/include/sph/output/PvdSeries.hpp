@@ -1,0 +1,33 @@
+#pragma once
+/// A ParaView time series (.pvd): lists every frame file with its physical
+/// time, so that ParaView's time slider shows seconds. Rewritten atomically
+/// after every frame, so an interrupted run leaves a valid series of the
+/// frames written so far.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph::output {
+
+class PvdSeries {
+ public:
+  /// The series file `path`; frames are named relative to its folder.
+  explicit PvdSeries(std::filesystem::path path) : m_path(std::move(path)) {}
+
+  /// Records a frame file (a name in the series' folder) at time [s] and
+  /// rewrites the .pvd.
+  void add(double time, const std::string& fileName);
+
+  const std::filesystem::path& path() const { return m_path; }
+  std::size_t size() const { return m_frames.size(); }
+
+ private:
+  std::filesystem::path m_path;
+  std::vector<std::pair<double, std::string>> m_frames;
+};
+
+/// "fluid_000012.vtp" for prefix "fluid", index 12.
+std::string frameFileName(const std::string& prefix, std::size_t index);
+
+}  // namespace sph::output

@@ -1,0 +1,201 @@
+#include "SceneRunner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "SceneCommandLine.hpp"
+#include "sph/output/AtomicFile.hpp"
+#include "sph/output/CsvTable.hpp"
+#include "sph/output/ParticleFrameWriter.hpp"
+#include "sph/output/PvdSeries.hpp"
+
+namespace sph::scenes {
+
+void addCommonOptions(CLI::App& app, CommonOptions& o) {
+  app.add_option("--dx", o.particleSpacing, "particle spacing [m]")->check(positive())->capture_default_str();
+  app.add_option("--end-time", o.endTime, "simulated time [s]")->check(positive())->capture_default_str();
+  app.add_option("--fps", o.fps, "frames written per simulated second")->check(positive())->capture_default_str();
+  app.add_option("--out", o.outputFolder, "output folder (default results/<scene>)");
+  app.add_flag("--no-output", o.noOutput, "write nothing but the summary line");
+  app.add_flag("--write-boundary", o.writeBoundary, "also write the boundary particles (boundary.vtp)");
+  app.add_option("--threads", o.threads, "OpenMP threads, 0 = all cores")->check(CLI::Range(0, 1024))->capture_default_str();
+  app.add_option("--max-steps", o.maxSteps, "stop after this many steps (0: no limit)")->capture_default_str();
+  app.add_option("--solver", o.solver, "wcsph (Tait EOS) or classic (p = k (rho - rho0))")
+      ->check(CLI::IsMember({"wcsph", "classic"}))
+      ->capture_default_str();
+}
+
+EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Classic : EosChoice::Tait; }
+
+SceneRunner::SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes)
+    : m_name(std::move(sceneName)), m_simulation(simulation), m_options(options), m_probes(std::move(probes)) {
+  m_folder = options.outputFolder.empty() ? std::filesystem::path("results") / m_name
+                                          : std::filesystem::path(options.outputFolder);
+  if (!options.noOutput) output::ensureWritableFolder(m_folder);
+}
+
+SceneReport SceneRunner::run() {
+  Simulation& sim = m_simulation;
+  SceneReport report;
+  const bool write = !m_options.noOutput;
+  const bool interactive = ::isatty(STDERR_FILENO) != 0;
+  output::PvdSeries series(m_folder / "fluid.pvd");
+  report.probeColumns.push_back("time");
+  report.probeColumns.insert(report.probeColumns.end(), m_probes.columns.begin(), m_probes.columns.end());
+  output::CsvTable probeTable(m_folder / "probes.csv", report.probeColumns);
+  if (write && m_options.writeBoundary) output::writeBoundaryVtp(m_folder / "boundary.vtp", sim.boundary());
+
+  const double frameInterval = 1.0 / m_options.fps;
+  double nextFrame = 0, nextProbe = 0, nextProgress = 0;
+  double densitySamples = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto sampleProbes = [&] {
+    const FluidSampler sampler(sim);
+    std::vector<double> row{sim.time()};
+    if (m_probes.sample) {
+      const auto values = m_probes.sample(sampler);
+      row.insert(row.end(), values.begin(), values.end());
+    }
+    report.probeRows.push_back(row);
+    if (write) probeTable.addRow(row);
+  };
+  auto writeFrame = [&] {
+    if (!write) return;
+    const std::string name = output::frameFileName("fluid", report.frames);
+    output::writeFluidVtp(m_folder / name, sim);
+    series.add(sim.time(), name);
+    probeTable.flush();
+    ++report.frames;
+  };
+  auto progress = [&](bool last) {
+    const double seconds = wall();
+    const double rate = seconds > 0 ? double(sim.stepCount()) / seconds : 0;
+    const double left = sim.time() > 0 ? seconds * (m_options.endTime - sim.time()) / sim.time() : 0;
+    std::fprintf(stderr, "%s%s: t = %.4f / %.4f s, %llu steps, %.0f steps/s, ETA %.0f s   %s", interactive ? "\r" : "",
+                 m_name.c_str(), sim.time(), m_options.endTime, static_cast<unsigned long long>(sim.stepCount()), rate,
+                 std::max(0.0, left), (interactive && !last) ? "" : "\n");
+  };
+
+  while (sim.time() < m_options.endTime && (m_options.maxSteps == 0 || sim.stepCount() < m_options.maxSteps)) {
+    // Frames and probes are taken at the first step at or after their time.
+    if (sim.time() >= nextFrame) {
+      writeFrame();
+      nextFrame += frameInterval;
+    }
+    if (sim.time() >= nextProbe) {
+      sampleProbes();
+      nextProbe += m_probes.interval;
+      const DensityErrorStats e = densityError(sim);
+      report.worstDensityError.max = std::max(report.worstDensityError.max, e.max);
+      report.worstDensityError.mean = std::max(report.worstDensityError.mean, e.mean);
+      report.meanDensityError += e.mean;
+      densitySamples += 1;
+    }
+    if (wall() >= nextProgress) {
+      progress(false);
+      nextProgress = wall() + (interactive ? 0.5 : 30.0);
+    }
+    if (auto failure = sim.step()) {
+      report.failure = failure;
+      break;
+    }
+  }
+  if (!report.failure) {  // the final state, unless the guard rejected it
+    sampleProbes();
+    writeFrame();
+  }
+  if (write) probeTable.flush();
+  if (densitySamples > 0) report.meanDensityError /= densitySamples;
+  report.wallSeconds = wall();
+  progress(true);
+  return report;
+}
+
+nlohmann::json SceneRunner::summary(const SceneReport& report) const {
+  const Simulation& sim = m_simulation;
+  const FluidParameters& p = sim.parameters();
+  nlohmann::json j;
+  j["scene"] = m_name;
+  j["solver"] = m_options.solver;
+  j["parameters"] = {{"dx", p.particleSpacing},
+                     {"support_radius", p.supportRadius()},
+                     {"rest_density", p.restDensity},
+                     {"kernel", std::string(kernelName(p.kernel))},
+                     {"pressure_force", p.pressureForce == PressureForce::Muller2003 ? "muller2003" : "monaghan1992"},
+                     {"sound_speed", soundSpeed(p.eos)},
+                     {"viscosity", p.viscosity},
+                     {"gravity", {p.gravity.x(), p.gravity.y(), p.gravity.z()}},
+                     {"cfl", p.timeStep.cfl},
+                     {"max_time_step", p.timeStep.maxTimeStep},
+                     {"end_time", m_options.endTime},
+                     {"fps", m_options.fps},
+                     {"threads", sim.executor().threads()}};
+  j["particles"] = {{"fluid", sim.fluidCount()}, {"boundary", sim.boundary().size()}};
+  j["steps"] = sim.stepCount();
+  j["simulated_time"] = sim.time();
+  j["wall_seconds"] = report.wallSeconds;
+  j["particle_updates_per_second"] =
+      report.wallSeconds > 0 ? double(sim.fluidCount()) * double(sim.stepCount()) / report.wallSeconds : 0.0;
+  nlohmann::json phases;
+  for (std::size_t k = 0; k < kPhaseNames.size(); ++k) phases[std::string(kPhaseNames[k])] = sim.profile().seconds[k];
+  j["phase_seconds"] = phases;
+  j["density_error"] = {{"max", report.worstDensityError.max},
+                        {"max_of_mean", report.worstDensityError.mean},
+                        {"mean", report.meanDensityError}};
+  j["frames"] = report.frames;
+  if (report.failure) {
+    j["failure"] = {{"check", report.failure->check},
+                    {"message", report.failure->message},
+                    {"step", sim.stepCount()},
+                    {"time", sim.time()}};
+  }
+  return j;
+}
+
+void SceneRunner::writeSummary(const nlohmann::json& sceneSpecific, const SceneReport& report) const {
+  if (m_options.noOutput) return;
+  nlohmann::json j = summary(report);
+  j.update(sceneSpecific);
+  output::writeFileAtomically(m_folder / "run.json", j.dump(2) + "\n");
+}
+
+std::optional<double> interpolateAt(const std::vector<std::vector<double>>& rows, std::size_t column, double t) {
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const double t0 = rows[k - 1][0], t1 = rows[k][0];
+    if (t >= t0 && t <= t1) {
+      const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 0;
+      return (1 - w) * rows[k - 1][column] + w * rows[k][column];
+    }
+  }
+  return std::nullopt;
+}
+
+std::filesystem::path referenceDataPath(const std::string& relative) {
+  return std::filesystem::path(SPH_REFERENCE_DIR) / relative;
+}
+
+std::vector<std::vector<double>> readCsvNumbers(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read reference data '" + path.string() + "'");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace sph::scenes

@@ -1,0 +1,38 @@
+#pragma once
+/// Kernel interpolation of the fluid at arbitrary points, for probes.
+///
+/// Bins the current fluid positions once (a fresh grid: the simulation's own
+/// grid is one integration step old), then answers queries:
+///   density(x)  = sum_j m W(x - x_j)                     (fluid only)
+///   pressure(x) = sum_j V_j p_j W / sum_j V_j W          (Shepard-normalised,
+///                 so a point near a wall or the surface is not biased low)
+///   waterHeight = the highest z on a vertical line where density(x) >= rho0/2
+///   front       = the largest x of the fluid particles below a height
+
+#include <optional>
+
+#include "sph/Simulation.hpp"
+#include "sph/UniformGrid.hpp"
+
+namespace sph {
+
+class FluidSampler {
+ public:
+  explicit FluidSampler(const Simulation& simulation);
+
+  double density(const Vec3& x) const;
+  /// nullopt where no fluid particle is within the support radius.
+  std::optional<double> pressure(const Vec3& x) const;
+  /// Highest z in [zLow, zHigh] on the line (x, y) where density >= rho0 / 2,
+  /// scanned downwards in steps of dx/4 and refined linearly; zLow if none.
+  double waterHeight(Real x, Real y, Real zLow, Real zHigh) const;
+  /// Largest x_i of the particles with z_i < zBelow,
+  /// plus dx/2 (the particle's own extent); nullopt if there are none.
+  std::optional<double> frontPosition(Real zBelow) const;
+
+ private:
+  const Simulation& m_simulation;
+  UniformGrid m_grid;
+};
+
+}  // namespace sph

@@ -1,0 +1,70 @@
+#include "sph/FluidSampler.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+FluidSampler::FluidSampler(const Simulation& simulation) : m_simulation(simulation) {
+  m_grid.build(simulation.positions(), gridCellSizeFor(simulation.parameters().supportRadius()));
+}
+
+double FluidSampler::density(const Vec3& x) const {
+  const auto positions = m_simulation.positions();
+  const Real radius2 = m_simulation.parameters().supportRadius() * m_simulation.parameters().supportRadius();
+  double sum = 0;
+  const auto kernels = makeKernelSet(m_simulation.parameters().kernel, m_simulation.parameters().supportRadius());
+  std::visit(
+      [&](const auto& k) {
+        m_grid.forEachCandidate(x, [&](std::uint32_t j) {
+          const Real r2 = (x - positions[j]).squaredNorm();
+          if (r2 < radius2) sum += k.density.value(std::sqrt(r2));
+        });
+      },
+      kernels);
+  return sum * m_simulation.particleMass();
+}
+
+std::optional<double> FluidSampler::pressure(const Vec3& x) const {
+  const auto positions = m_simulation.positions();
+  const auto rho = m_simulation.densities();
+  const auto p = m_simulation.pressures();
+  const Real radius2 = m_simulation.parameters().supportRadius() * m_simulation.parameters().supportRadius();
+  double weighted = 0, weights = 0;
+  const auto kernels = makeKernelSet(m_simulation.parameters().kernel, m_simulation.parameters().supportRadius());
+  std::visit(
+      [&](const auto& k) {
+        m_grid.forEachCandidate(x, [&](std::uint32_t j) {
+          const Real r2 = (x - positions[j]).squaredNorm();
+          if (r2 >= radius2) return;
+          const double w = k.density.value(std::sqrt(r2)) / double(rho[j]);  // V_j W / m
+          weighted += w * p[j];
+          weights += w;
+        });
+      },
+      kernels);
+  if (weights <= 0) return std::nullopt;
+  return weighted / weights;
+}
+
+double FluidSampler::waterHeight(Real x, Real y, Real zLow, Real zHigh) const {
+  const double threshold = 0.5 * m_simulation.parameters().restDensity;
+  const double step = 0.25 * m_simulation.parameters().particleSpacing;
+  double above = density(Vec3(x, y, zHigh));
+  if (above >= threshold) return zHigh;
+  for (double z = zHigh - step; z >= zLow; z -= step) {
+    const double here = density(Vec3(x, y, Real(z)));
+    if (here >= threshold) return z + step * (here - threshold) / (here - above);  // linear crossing
+    above = here;
+  }
+  return zLow;
+}
+
+std::optional<double> FluidSampler::frontPosition(Real zBelow) const {
+  std::optional<double> front;
+  for (const auto& xi : m_simulation.positions())
+    if (xi.z() < zBelow && (!front || xi.x() > *front)) front = xi.x();
+  if (front) *front += 0.5 * m_simulation.parameters().particleSpacing;
+  return front;
+}
+
+}  // namespace sph
