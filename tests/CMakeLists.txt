@@ -21,9 +21,12 @@ sph_test_suite(unit_tests unit
   unit/ParticleStoreTests.cpp
   unit/EquationOfStateTests.cpp
   unit/BoundaryTests.cpp
+  unit/OutputTests.cpp
 )
+target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid
   fluid/HydrostaticTankTests.cpp
+  fluid/DamBreakTests.cpp
 )
 
 # The fluid core must never depend on Bullet or VTK.

@@ -21,7 +21,7 @@ struct DamBreakDef {
   Real tankWidth = Real(0.02);                ///< across the slice [m]
   EosChoice eos = EosChoice::Tait;
   Real soundSpeedFactor = 10;   ///< c0 = factor sqrt(2 g columnHeight)
-  Real artificialViscosity = Real(0.05);  ///< nu = alpha h c0 / 10
+  Real artificialViscosity = Real(0.1);  ///< nu = alpha h c0 / 10
   /// The experiment is two-dimensional: the slice's side walls must not
   /// brake the flow, so walls are free-slip unless this is set [m^2/s].
   Real wallViscosity = 0;

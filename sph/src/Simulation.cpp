@@ -125,16 +125,19 @@ namespace {
 
 /// Pair and boundary coefficients of the two pressure-force forms:
 ///   a_i^p = -sum_j pair(i, j) grad W_ij - wall(i) sum_b psi_b grad W_ib
-/// The boundary particle is a mirror of i: mass rho0 psi_b, pressure p_i.
+/// The boundary particle is a mirror of i: mass rho0 psi_b, pressure p_i,
+/// except that a wall only pushes: the classic EOS's negative pressures would
+/// pull fluid into the single boundary layer and through it (measured: the
+/// classic dam break leaked through the floor at t = 0.12 s).
 struct MonaghanPressure {
   Real mass, restDensity;
   Real pair(Real pi, Real rhoi, Real pj, Real rhoj) const { return mass * (pi / (rhoi * rhoi) + pj / (rhoj * rhoj)); }
-  Real wall(Real pi, Real rhoi) const { return Real(2) * restDensity * pi / (rhoi * rhoi); }
+  Real wall(Real pi, Real rhoi) const { return Real(2) * restDensity * std::max(pi, Real(0)) / (rhoi * rhoi); }
 };
 struct MullerPressure {
   Real mass, restDensity;
   Real pair(Real pi, Real rhoi, Real pj, Real rhoj) const { return mass * Real(0.5) * (pi + pj) / (rhoj * rhoi); }
-  Real wall(Real pi, Real rhoi) const { return pi / rhoi; }
+  Real wall(Real pi, Real rhoi) const { return std::max(pi, Real(0)) / rhoi; }
 };
 
 template <class Body>
