@@ -1,6 +1,5 @@
 #include "HydrostaticTank.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -116,18 +115,42 @@ HydrostaticSample measureHydrostatics(const HydrostaticTank& tank) {
   return sample;
 }
 
-HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double sampleInterval,
-                                  double averagingWindow,
-                                  const std::function<void(const HydrostaticSample&)>& onSample) {
-  Simulation& sim = tank.simulation;
+ProbeSet hydrostaticProbes(const HydrostaticTank& tank, double interval) {
+  ProbeSet probes;
+  probes.columns = {"floor_pressure", "fluid_pressure_at_floor", "pressure_gradient", "mean_density_error",
+                    "max_density_error", "kinetic_energy", "particles_outside"};
+  probes.interval = interval;
+  probes.needsBoundaryForces = true;
+  probes.sample = [&tank](const FluidSampler&) {
+    const HydrostaticSample s = measureHydrostatics(tank);
+    return std::vector<double>{s.floorPressure,      s.fluidPressureAtFloor, s.pressureGradient,
+                               s.densityError.mean,  s.densityError.max,     s.kineticEnergy,
+                               double(s.particlesOutsideTank)};
+  };
+  return probes;
+}
+
+HydrostaticRun summarizeHydrostaticRun(const HydrostaticTank& tank, const SceneReport& report, double averagingWindow) {
+  const Simulation& sim = tank.simulation;
   HydrostaticRun run;
-  const Real g = -sim.parameters().gravity.z();
-  run.expectedBottomPressure = double(sim.parameters().restDensity) * g * tank.waterDepth;
-  const auto start = std::chrono::steady_clock::now();
-  double nextSample = 0;
+  run.failure = report.failure;
+  run.wallSeconds = report.wallSeconds;
+  run.expectedBottomPressure = double(sim.parameters().restDensity) * -sim.parameters().gravity.z() * tank.waterDepth;
+  const double endTime = report.probeRows.empty() ? 0 : report.probeRows.back()[0];
   std::size_t averaged = 0;
-  auto accumulate = [&](const HydrostaticSample& s) {
-    auto& m = run.mean;
+  auto& m = run.mean;
+  for (const auto& row : report.probeRows) {
+    HydrostaticSample s;
+    s.time = row[0];
+    s.floorPressure = row[1];
+    s.fluidPressureAtFloor = row[2];
+    s.pressureGradient = row[3];
+    s.densityError = {row[4], row[5]};
+    s.kineticEnergy = row[6];
+    s.particlesOutsideTank = static_cast<std::size_t>(row[7]);
+    run.samples.push_back(s);
+    run.maxKineticEnergy = std::max(run.maxKineticEnergy, s.kineticEnergy);
+    if (s.time < endTime - averagingWindow) continue;
     m.floorPressure += s.floorPressure;
     m.fluidPressureAtFloor += s.fluidPressureAtFloor;
     m.pressureGradient += s.pressureGradient;
@@ -136,38 +159,26 @@ HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double 
     m.kineticEnergy += s.kineticEnergy;
     m.particlesOutsideTank = std::max(m.particlesOutsideTank, s.particlesOutsideTank);
     ++averaged;
-  };
-  while (sim.time() < endTime) {
-    // The floor load needs the boundary forces of the sampled step: record
-    // them from about one step before a sample is due (and until it is taken).
-    sim.setRecordBoundaryForces(sim.time() + 1.5 * sim.lastTimeStep() >= std::min(nextSample, endTime));
-    if (auto failure = sim.step()) {
-      run.failure = failure;
-      break;
-    }
-    const bool due = sim.time() >= nextSample || sim.time() >= endTime;
-    if (due && sim.boundaryForcesStep() != sim.stepCount()) continue;  // record it next step
-    if (due) {
-      const HydrostaticSample s = measureHydrostatics(tank);
-      run.samples.push_back(s);
-      run.maxKineticEnergy = std::max(run.maxKineticEnergy, s.kineticEnergy);
-      if (s.time >= endTime - averagingWindow) accumulate(s);
-      if (onSample) onSample(s);
-      nextSample += sampleInterval;
-    }
   }
-  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (averaged > 0) {
-    auto& m = run.mean;
     const double k = 1.0 / static_cast<double>(averaged);
     m.floorPressure *= k;
     m.fluidPressureAtFloor *= k;
     m.pressureGradient *= k;
     m.densityError.mean *= k;
     m.kineticEnergy *= k;
-    m.time = sim.time();
+    m.time = endTime;
   }
   return run;
+}
+
+HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double sampleInterval,
+                                  double averagingWindow) {
+  CommonOptions options;
+  options.endTime = endTime;
+  options.noOutput = true;
+  SceneRunner runner("hydrostatic-tank", tank.simulation, options, hydrostaticProbes(tank, sampleInterval));
+  return summarizeHydrostaticRun(tank, runner.run(), averagingWindow);
 }
 
 }  // namespace sph::scenes

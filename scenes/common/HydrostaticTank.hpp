@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 
+#include "SceneRunner.hpp"
 #include "sph/FluidDiagnostics.hpp"
 #include "sph/Simulation.hpp"
 
@@ -65,7 +66,7 @@ struct HydrostaticSample {
 HydrostaticSample measureHydrostatics(const HydrostaticTank& tank);
 
 struct HydrostaticRun {
-  std::vector<HydrostaticSample> samples;  ///< every sampleInterval
+  std::vector<HydrostaticSample> samples;  ///< every sample interval
   HydrostaticSample mean;                  ///< averaged over the last averagingWindow
   double expectedBottomPressure = 0;       ///< rho0 g H [Pa]
   double maxKineticEnergy = 0;
@@ -73,11 +74,15 @@ struct HydrostaticRun {
   double wallSeconds = 0;
 };
 
-/// Runs to endTime, sampling every sampleInterval [s] and averaging the
-/// samples of the last averagingWindow [s]. onSample is called after each
-/// sample (for progress output) and may be empty.
+/// The tank's probes (columns of probes.csv), sampled every `interval` [s].
+ProbeSet hydrostaticProbes(const HydrostaticTank& tank, double interval);
+
+/// Samples and their mean over the last `averagingWindow` [s] from a run
+/// with hydrostaticProbes().
+HydrostaticRun summarizeHydrostaticRun(const HydrostaticTank& tank, const SceneReport& report, double averagingWindow);
+
+/// Runs to endTime without writing files (for tests and benchmarks).
 HydrostaticRun runHydrostaticTank(HydrostaticTank& tank, double endTime, double sampleInterval,
-                                  double averagingWindow,
-                                  const std::function<void(const HydrostaticSample&)>& onSample = {});
+                                  double averagingWindow);
 
 }  // namespace sph::scenes

@@ -83,34 +83,46 @@ SceneReport SceneRunner::run() {
                  std::max(0.0, left), (interactive && !last) ? "" : "\n");
   };
 
-  while (sim.time() < m_options.endTime && (m_options.maxSteps == 0 || sim.stepCount() < m_options.maxSteps)) {
-    // Frames and probes are taken at the first step at or after their time.
-    if (sim.time() >= nextFrame) {
+  auto sampleDensityError = [&] {
+    const DensityErrorStats e = densityError(sim);
+    report.worstDensityError.max = std::max(report.worstDensityError.max, e.max);
+    report.worstDensityError.mean = std::max(report.worstDensityError.mean, e.mean);
+    report.meanDensityError += e.mean;
+    densitySamples += 1;
+  };
+  if (!m_probes.needsBoundaryForces) {
+    sampleProbes();
+    nextProbe += m_probes.interval;
+  }
+  const bool limited = m_options.maxSteps > 0;
+  while (sim.time() < m_options.endTime && (!limited || sim.stepCount() < m_options.maxSteps)) {
+    if (sim.time() >= nextFrame) {  // frames show the state at the start of a step
       writeFrame();
       nextFrame += frameInterval;
-    }
-    if (sim.time() >= nextProbe) {
-      sampleProbes();
-      nextProbe += m_probes.interval;
-      const DensityErrorStats e = densityError(sim);
-      report.worstDensityError.max = std::max(report.worstDensityError.max, e.max);
-      report.worstDensityError.mean = std::max(report.worstDensityError.mean, e.mean);
-      report.meanDensityError += e.mean;
-      densitySamples += 1;
     }
     if (wall() >= nextProgress) {
       progress(false);
       nextProgress = wall() + (interactive ? 0.5 : 30.0);
     }
+    // Boundary forces are recorded from about one step before a probe is due.
+    if (m_probes.needsBoundaryForces)
+      sim.setRecordBoundaryForces(sim.time() + 1.5 * sim.lastTimeStep() >= std::min(nextProbe, m_options.endTime));
     if (auto failure = sim.step()) {
       report.failure = failure;
       break;
     }
+    const bool last = sim.time() >= m_options.endTime || (limited && sim.stepCount() >= m_options.maxSteps);
+    const bool due = sim.time() >= nextProbe || last;
+    const bool forcesReady = !m_probes.needsBoundaryForces || sim.boundaryForcesStep() == sim.stepCount();
+    if (due && forcesReady) {
+      sampleProbes();
+      sampleDensityError();
+      while (nextProbe <= sim.time()) nextProbe += m_probes.interval;
+    } else if (due && last) {
+      sampleDensityError();
+    }
   }
-  if (!report.failure) {  // the final state, unless the guard rejected it
-    sampleProbes();
-    writeFrame();
-  }
+  if (!report.failure) writeFrame();  // the final state, unless the guard rejected it
   if (write) probeTable.flush();
   if (densitySamples > 0) report.meanDensityError /= densitySamples;
   report.wallSeconds = wall();

@@ -43,10 +43,15 @@ void addCommonOptions(CLI::App& app, CommonOptions& options);
 EosChoice eosForSolver(const std::string& solver);
 
 /// Probes sampled every `interval` seconds into probes.csv.
+/// Samples are taken after the first step that ends at or after each multiple
+/// of `interval` (and at t = 0 unless needsBoundaryForces).
 struct ProbeSet {
   std::vector<std::string> columns;  ///< without "time"
   double interval = 1e-3;            ///< [s]
   std::function<std::vector<double>(const FluidSampler&)> sample;
+  /// The probes read Simulation::boundaryForces(): the runner has them
+  /// recorded in each sampled step.
+  bool needsBoundaryForces = false;
 };
 
 struct SceneReport {
