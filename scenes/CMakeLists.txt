@@ -1,6 +1,7 @@
 # Scene builders shared by the executables, the tests and the benchmarks.
 add_library(scene_common
   common/DamBreak.cpp
+  common/DamBreakOnObstacle.cpp
   common/HydrostaticTank.cpp
   common/SceneCommandLine.cpp
   common/SceneRunner.cpp
@@ -12,7 +13,7 @@ target_link_libraries(scene_common PUBLIC sph output CLI11::CLI11 nlohmann_json:
 
 # One executable per scene, listed explicitly.
 if(SPH_BUILD_SCENES)
-  foreach(scene hydrostatic-tank dam-break)
+  foreach(scene hydrostatic-tank dam-break dam-break-on-obstacle)
     add_executable(${scene} ${scene}/main.cpp)
     target_link_libraries(${scene} PRIVATE scene_common)
     set_target_properties(${scene} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/scenes)

@@ -45,7 +45,9 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
 
   GuardSettings guard;
   const Real margin = fluid.supportRadius();
-  guard.domain = Aabb{inner.lower - Vec3::Constant(margin), inner.upper + Vec3(margin, margin, tankHeight)};
+  // Open tank: above it a splash flies freely, as high as c0 can carry it.
+  guard.domain = Aabb{inner.lower - Vec3::Constant(margin), inner.upper + Vec3(margin, margin, c0 * c0 / Real(2 * kGravity))};
+  guard.spillHeight = inner.upper.z();
   guard.maxSpeed = c0;
   return DamBreak{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), inner, a, height};
 }

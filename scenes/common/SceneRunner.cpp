@@ -149,7 +149,7 @@ nlohmann::json SceneRunner::summary(const SceneReport& report) const {
                      {"end_time", m_options.endTime},
                      {"fps", m_options.fps},
                      {"threads", sim.executor().threads()}};
-  j["particles"] = {{"fluid", sim.fluidCount()}, {"boundary", sim.boundary().size()}};
+  j["particles"] = {{"fluid", sim.fluidCount()}, {"boundary", sim.boundary().size()}, {"spilled", sim.spilledCount()}};
   j["steps"] = sim.stepCount();
   j["simulated_time"] = sim.time();
   j["wall_seconds"] = report.wallSeconds;

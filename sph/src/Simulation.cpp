@@ -1,6 +1,7 @@
 #include "sph/Simulation.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -74,7 +75,22 @@ std::optional<GuardViolation> Simulation::step() {
   m_time += dt;
   ++m_steps;
   ScopedPhaseTimer timer(m_profile, Phase::Guard);
+  if (std::isfinite(m_guard.spillHeight)) removeSpilled();
   return checkKinematics(m_guard, positions(), velocities(), m_fluid.ids(), m_executor);
+}
+
+void Simulation::removeSpilled() {
+  const auto x = positions();
+  auto spilled = [&](std::size_t i) { return x[i].z() > m_guard.spillHeight && !m_guard.domain.contains(x[i]); };
+  if (m_executor.reduceMax(x.size(), 0.0, [&](std::size_t i) { return spilled(i) ? 1.0 : 0.0; }) == 0.0) return;
+  std::unique_ptr<bool[]> keep(new bool[x.size()]);
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    keep[i] = !spilled(i);
+    removed += keep[i] ? 0 : 1;
+  }
+  m_fluid.compact(std::span<const bool>(keep.get(), x.size()));
+  m_spilled += removed;
 }
 
 void Simulation::updateNeighbors() {
@@ -255,7 +271,7 @@ void Simulation::computeBoundaryForces() {
 
 Simulation::WallRepulsion Simulation::wallRepulsion() const {
   const Real c = soundSpeed(m_parameters.eos);
-  return WallRepulsion{m_parameters.wallRepulsion ? c * c / m_parameters.particleSpacing : Real(0),
+  return WallRepulsion{m_parameters.wallRepulsion ? Real(0.25) * c * c / m_parameters.particleSpacing : Real(0),
                        m_parameters.particleSpacing};
 }
 

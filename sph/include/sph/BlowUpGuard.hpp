@@ -6,6 +6,7 @@
 /// the domain, a speed above the runaway limit, a density outside
 /// (0, maxDensityRatio * rho0], a time step that collapsed below minTimeStep.
 
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -17,6 +18,10 @@ namespace sph {
 
 struct GuardSettings {
   Aabb domain;                       ///< particles must stay inside [m]
+  /// Open tanks: a particle outside the domain above this height [m] went
+  /// over the walls (spray); it is removed and counted as spilled, not
+  /// treated as a blow-up. +inf: every exit is a blow-up.
+  Real spillHeight = std::numeric_limits<Real>::infinity();
   Real maxSpeed = 100;               ///< runaway speed [m/s]
   Real maxDensityRatio = Real(1.5);  ///< rho / rho0 above this is a blow-up
   Real minTimeStep = Real(1e-7);     ///< [s]

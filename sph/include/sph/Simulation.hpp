@@ -11,7 +11,8 @@
 ///   4. forces       a_i = g + pressure + viscosity (fluid and boundary terms)
 ///   5. time step    CFL, force and viscosity limits (FluidParameters.hpp)
 ///   6. integrate    symplectic Euler: v += dt a, x += dt v
-///   7. guard        stops the run with a diagnosis if it blew up
+///   7. guard        removes spray that left an open tank over its walls, and
+///                   stops the run with a diagnosis if it blew up
 ///
 /// Forces, as accelerations:
 ///   pressure   Monaghan 1992 (default) or Mueller et al. 2003 eq. 10, see
@@ -64,6 +65,8 @@ class Simulation {
   std::optional<GuardViolation> step();
 
   double time() const { return m_time; }
+  /// Particles removed because they left an open tank over its walls.
+  std::size_t spilledCount() const { return m_spilled; }
   std::uint64_t stepCount() const { return m_steps; }
   Real lastTimeStep() const { return m_lastTimeStep; }
 
@@ -113,6 +116,7 @@ class Simulation {
   void computeBoundaryForces();
   Real chooseTimeStep() const;
   void integrate(Real dt);
+  void removeSpilled();
 
   FluidParameters m_parameters;
   GuardSettings m_guard;
@@ -133,6 +137,7 @@ class Simulation {
   std::vector<Vec3> m_boundaryForces;
   std::uint64_t m_boundaryForcesStep = 0;
 
+  std::size_t m_spilled = 0;
   double m_time = 0;
   std::uint64_t m_steps = 0;
   Real m_lastTimeStep = 0;
