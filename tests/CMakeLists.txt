@@ -27,9 +27,44 @@ target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid
   fluid/HydrostaticTankTests.cpp
   fluid/DamBreakTests.cpp
+  fluid/DamBreakOnObstacleTests.cpp
 )
 
 # The fluid core must never depend on Bullet or VTK.
 add_test(NAME sph_core_has_no_bullet_or_vtk
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/sph -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsolation.cmake)
 set_tests_properties(sph_core_has_no_bullet_or_vtk PROPERTIES LABELS unit)
+
+# Scene executables: bad input gets a one-line error naming the flag and exit 2.
+if(SPH_BUILD_SCENES)
+  set(check ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_exit.sh)
+  set(bad_input_cases
+    "hydrostatic-tank|--dx|--dx 0"
+    "hydrostatic-tank|--dx|--dx -0.01"
+    "hydrostatic-tank|--end-time|--end-time -1"
+    "hydrostatic-tank|--eos|--eos ideal"
+    "hydrostatic-tank|--dx|--dx 0.3"
+    "hydrostatic-tank|--bogus|--bogus"
+    "dam-break|--solver|--solver sph"
+    "dam-break|--column-width|--column-width 0"
+    "dam-break|--tank-length|--tank-length 0.05"
+    "dam-break|--out|--out /proc/forbidden"
+    "dam-break-on-obstacle|--column|--column 4 1 0.5"
+    "dam-break-on-obstacle|--obstacle-center|--obstacle-center 3.2 0.5"
+    "dam-break-on-obstacle|--probes|--probes /nonexistent.csv"
+    "dam-break-on-obstacle|--tank|--tank 1 1"
+  )
+  set(index 0)
+  foreach(case IN LISTS bad_input_cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 scene)
+    list(GET parts 1 text)
+    list(GET parts 2 flags)
+    separate_arguments(flags)
+    math(EXPR index "${index} + 1")
+    add_test(NAME bad_input_${scene}_${index}
+      COMMAND ${check} 2 "${text}" $<TARGET_FILE:${scene}> ${flags} --max-steps 1
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(bad_input_${scene}_${index} PROPERTIES LABELS unit)
+  endforeach()
+endif()

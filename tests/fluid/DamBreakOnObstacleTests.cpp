@@ -1,0 +1,100 @@
+// SPHERIC Test 2 scene: geometry as the benchmark defines it, probe files,
+// and the first steps of the flood.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "DamBreakOnObstacle.hpp"
+
+namespace sph::scenes {
+namespace {
+
+TEST(DamBreakOnObstacle, BuildsTheBenchmarkGeometry) {
+  DamBreakOnObstacleDef def;
+  def.particleSpacing = Real(0.55 / 10);
+  def.threads = 1;
+  const DamBreakOnObstacle scene = buildDamBreakOnObstacle(def);
+  // The column holds rho0 * 1.228 * 1 * 0.55 of water (to the rounding of whole layers)
+  const double mass = totalMass(scene.simulation);
+  EXPECT_NEAR(mass, 1000.0 * 1.228 * 1.0 * 0.55, 0.06 * 1000.0 * 1.228 * 0.55);
+  for (const auto& x : scene.simulation.positions()) {
+    EXPECT_GE(x.x(), 3.22 - 1.228 - 0.055);  // against the far end wall
+    EXPECT_LE(x.z(), 0.55);
+    EXPECT_FALSE(scene.obstacle.contains(x));
+  }
+  EXPECT_NEAR(scene.obstacle.lower.x(), 0.6635, 1e-4);
+  EXPECT_NEAR(scene.obstacle.upper.y(), 0.698, 1e-4);
+  ASSERT_EQ(scene.probes.size(), 12u);
+  EXPECT_EQ(scene.probes[4].name, "P1");
+  EXPECT_NEAR(scene.probes[4].position.x(), scene.obstacle.upper.x(), 1e-4);  // on the front face
+  EXPECT_EQ(scene.simulation.boundary().objectCount(), 2u);                  // walls + obstacle
+}
+
+TEST(DamBreakOnObstacle, WetBedCoversTheRestOfTheFloorButNotTheObstacle) {
+  DamBreakOnObstacleDef dry, wet;
+  dry.particleSpacing = wet.particleSpacing = Real(0.05);
+  wet.wetBed = Real(0.05);
+  const auto dryScene = buildDamBreakOnObstacle(dry);
+  const auto wetScene = buildDamBreakOnObstacle(wet);
+  EXPECT_GT(wetScene.simulation.fluidCount(), dryScene.simulation.fluidCount());
+  for (const auto& x : wetScene.simulation.positions()) EXPECT_FALSE(wetScene.obstacle.contains(x));
+}
+
+TEST(DamBreakOnObstacle, RejectsImpossibleGeometry) {
+  DamBreakOnObstacleDef def;
+  def.column = Vec3(4, 1, 0.5);  // longer than the tank
+  EXPECT_THROW(buildDamBreakOnObstacle(def), std::invalid_argument);
+  def = DamBreakOnObstacleDef{};
+  def.obstacleCentre = Vec3(3.2, 0.5, 0);  // sticks out of the end wall
+  EXPECT_THROW(buildDamBreakOnObstacle(def), std::invalid_argument);
+  def = DamBreakOnObstacleDef{};
+  def.particleSpacing = Real(0.5);
+  EXPECT_THROW(buildDamBreakOnObstacle(def), std::invalid_argument);
+}
+
+TEST(DamBreakOnObstacle, ReadsAProbeFileAndRejectsABadOne) {
+  const auto path = std::filesystem::temp_directory_path() / ("sph-probes-" + std::to_string(::getpid()) + ".csv");
+  {
+    std::ofstream out(path);
+    out << "name,kind,x,y,z\nG1,height,1.0,0.5,\nS1,pressure,0.8245,0.5,0.05\n";
+  }
+  const auto probes = readProbeFile(path);
+  ASSERT_EQ(probes.size(), 2u);
+  EXPECT_EQ(probes[1].kind, ProbePoint::Kind::Pressure);
+  EXPECT_NEAR(probes[1].position.z(), 0.05, 1e-6);
+  {
+    std::ofstream out(path);
+    out << "name,kind,x,y,z\nG1,velocity,1.0,0.5,0\n";
+  }
+  EXPECT_THROW(readProbeFile(path), std::invalid_argument);
+  std::filesystem::remove(path);
+}
+
+TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
+  // A coarse flood (dx = 0.55/10) for 0.6 s: the front passes H3 (x = 1.488)
+  // and reaches P1 on the box face, and no particle crosses a wall.
+  DamBreakOnObstacleDef def;
+  def.particleSpacing = Real(0.055);
+  def.threads = 2;
+  DamBreakOnObstacle scene = buildDamBreakOnObstacle(def);
+  Simulation& sim = scene.simulation;
+  double h3 = 0, p1 = 0;
+  while (sim.time() < 0.6) {
+    const auto failure = sim.step();
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+    if (sim.stepCount() % 20 == 0) {
+      const FluidSampler sampler(sim);
+      h3 = std::max(h3, sampler.waterHeight(Real(1.488), Real(0.5), 0, Real(1)));
+      p1 = std::max(p1, sampler.pressure(scene.probes[4].position).value_or(0.0));
+    }
+  }
+  EXPECT_GT(h3, 0.05);
+  EXPECT_GT(p1, 1000.0);
+  const Aabb walls{Vec3::Zero(), Vec3(3.22, 1, 10)};
+  for (const auto& x : sim.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
+}
+
+}  // namespace
+}  // namespace sph::scenes
