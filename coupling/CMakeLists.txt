@@ -1,4 +1,9 @@
 # Two-way coupling between the fluid and Bullet rigid bodies.
-add_library(coupling src/BulletConversions.cpp)
+add_library(coupling
+  src/BodySampling.cpp
+  src/BulletConversions.cpp
+  src/FluidBodyCoupling.cpp
+  src/RigidBodyWorld.cpp
+)
 target_include_directories(coupling PUBLIC include)
 target_link_libraries(coupling PUBLIC sph PkgConfig::BULLET)

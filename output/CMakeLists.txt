@@ -1,6 +1,7 @@
 # Writers of simulation results: VTK files for ParaView, CSV tables, atomic writes.
 add_library(output
   src/AtomicFile.cpp
+  src/BodyMeshWriter.cpp
   src/CsvTable.cpp
   src/ParticleFrameWriter.cpp
   src/PvdSeries.cpp

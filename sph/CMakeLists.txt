@@ -6,6 +6,7 @@ add_library(sph
   src/ZOrder.cpp
   src/StaticBoundary.cpp
   src/BoxSampling.cpp
+  src/DynamicBoundary.cpp
   src/Simulation.cpp
   src/BlowUpGuard.cpp
   src/FluidDiagnostics.cpp

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One executable per label; ctest -L <label> runs a layer's tests.
-# Tests of label `fluid` run on 2 threads: ctest reserves 2 processors for
+# Tests of labels `fluid` and `coupling` run on 2 threads: ctest reserves 2 processors for
 # each, so that `ctest -j2` never oversubscribes the cores (OpenMP threads
 # that wait for a core spin and slow both tests several times over).
 function(sph_test_suite name label)
@@ -9,7 +9,7 @@ function(sph_test_suite name label)
   target_link_libraries(${name} PRIVATE scene_common coupling output GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/sph/src ${CMAKE_CURRENT_SOURCE_DIR})
   set(processors 1)
-  if(label STREQUAL "fluid")
+  if(label STREQUAL "fluid" OR label STREQUAL "coupling")
     set(processors 2)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} PROCESSORS ${processors} DISCOVERY_TIMEOUT 60)
@@ -28,6 +28,10 @@ sph_test_suite(fluid_tests fluid
   fluid/HydrostaticTankTests.cpp
   fluid/DamBreakTests.cpp
   fluid/DamBreakOnObstacleTests.cpp
+)
+
+sph_test_suite(coupling_tests coupling
+  coupling/CouplingTests.cpp
 )
 
 # The fluid core must never depend on Bullet or VTK.

@@ -33,8 +33,13 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
 
 EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Classic : EosChoice::Tait; }
 
-SceneRunner::SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes)
-    : m_name(std::move(sceneName)), m_simulation(simulation), m_options(options), m_probes(std::move(probes)) {
+SceneRunner::SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes,
+                         SceneHooks hooks)
+    : m_name(std::move(sceneName)),
+      m_simulation(simulation),
+      m_options(options),
+      m_probes(std::move(probes)),
+      m_hooks(std::move(hooks)) {
   m_folder = options.outputFolder.empty() ? std::filesystem::path("results") / m_name
                                           : std::filesystem::path(options.outputFolder);
   if (!options.noOutput) output::ensureWritableFolder(m_folder);
@@ -65,6 +70,7 @@ SceneReport SceneRunner::run() {
     }
     report.probeRows.push_back(row);
     if (write) probeTable.addRow(row);
+    if (m_hooks.onSample) m_hooks.onSample(sim.time());
   };
   auto writeFrame = [&] {
     if (!write) return;
@@ -72,6 +78,7 @@ SceneReport SceneRunner::run() {
     output::writeFluidVtp(m_folder / name, sim);
     series.add(sim.time(), name);
     probeTable.flush();
+    if (m_hooks.onFrame) m_hooks.onFrame(report.frames, sim.time());
     ++report.frames;
   };
   auto progress = [&](bool last) {
@@ -107,7 +114,7 @@ SceneReport SceneRunner::run() {
     // Boundary forces are recorded from about one step before a probe is due.
     if (m_probes.needsBoundaryForces)
       sim.setRecordBoundaryForces(sim.time() + 1.5 * sim.lastTimeStep() >= std::min(nextProbe, m_options.endTime));
-    if (auto failure = sim.step()) {
+    if (auto failure = m_hooks.step ? m_hooks.step() : sim.step()) {
       report.failure = failure;
       break;
     }

@@ -64,11 +64,22 @@ struct SceneReport {
   std::vector<std::string> probeColumns;       ///< "time" first
 };
 
+/// What a scene with more than the fluid adds to the loop (bodies).
+struct SceneHooks {
+  /// Advances one step; default: Simulation::step().
+  std::function<std::optional<GuardViolation>()> step;
+  /// After each fluid frame: (frame index, time) -- e.g. body meshes.
+  std::function<void(std::size_t, double)> onFrame;
+  /// After each probe sample: (time) -- e.g. a row of bodies.csv.
+  std::function<void(double)> onSample;
+};
+
 class SceneRunner {
  public:
   /// Checks that the output folder can be written (throws
   /// std::runtime_error naming it otherwise).
-  SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes = {});
+  SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes = {},
+              SceneHooks hooks = {});
 
   SceneReport run();
 
@@ -84,6 +95,7 @@ class SceneRunner {
   Simulation& m_simulation;
   CommonOptions m_options;
   ProbeSet m_probes;
+  SceneHooks m_hooks;
   std::filesystem::path m_folder;
 };
 

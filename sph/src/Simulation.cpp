@@ -35,13 +35,15 @@ void validate(const FluidParameters& p) {
 }  // namespace
 
 Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions,
-                       StaticBoundary boundary, const GuardSettings& guard, Executor executor)
+                       StaticBoundary boundary, const GuardSettings& guard, Executor executor,
+                       DynamicBoundary bodies)
     : m_parameters(parameters),
       m_guard(guard),
       m_executor(executor),
       m_kernels(makeKernelSet(parameters.kernel, parameters.supportRadius())),
       m_mass(parameters.particleMass()),
-      m_boundary(std::move(boundary)) {
+      m_boundary(std::move(boundary)),
+      m_dynamic(std::move(bodies)) {
   validate(m_parameters);
   require(!fluidPositions.empty(), "the scene has no fluid particles");
   m_position = m_fluid.addField<Vec3>("position", Vec3::Zero());
@@ -53,8 +55,12 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
   std::copy(fluidPositions.begin(), fluidPositions.end(), m_fluid.get(m_position).begin());
 
   const Real cellSize = gridCellSizeFor(m_parameters.supportRadius());
-  if (!m_boundary.finalized())
-    std::visit([&](const auto& kernels) { m_boundary.finalize(kernels.density, m_parameters.particleSpacing, cellSize); }, m_kernels);
+  std::visit(
+      [&](const auto& kernels) {
+        if (!m_boundary.finalized()) m_boundary.finalize(kernels.density, m_parameters.particleSpacing, cellSize);
+        if (!m_dynamic.empty()) m_dynamic.finalize(kernels.density, m_parameters.particleSpacing);
+      },
+      m_kernels);
 }
 
 std::optional<GuardViolation> Simulation::step() {
@@ -68,6 +74,7 @@ std::optional<GuardViolation> Simulation::step() {
   computePressure();
   computeAccelerations();
   if (m_recordBoundaryForces) computeBoundaryForces();
+  if (!m_dynamic.empty()) computeBodyForces();
   const Real dt = chooseTimeStep();
   if (auto violation = checkTimeStep(m_guard, dt)) return violation;
   integrate(dt);
@@ -103,16 +110,25 @@ void Simulation::updateNeighbors() {
   m_fluidGrid.build(x, cellSize);
   buildNeighborList(x, x, m_fluidGrid, radius, true, m_executor, m_fluidNeighbors);
   buildNeighborList(x, m_boundary.positions(), m_boundary.grid(), radius, false, m_executor, m_boundaryNeighbors);
+  if (!m_dynamic.empty()) {  // bodies move: their particles are binned every step
+    m_dynamicGrid.build(m_dynamic.positions(), cellSize);
+    buildNeighborList(x, m_dynamic.positions(), m_dynamicGrid, radius, false, m_executor, m_dynamicNeighbors);
+  }
+}
+
+std::array<Simulation::BoundaryView, 2> Simulation::boundaryViews() const {
+  return {BoundaryView{m_boundary.positions().data(), m_boundary.volumes().data(), nullptr, &m_boundaryNeighbors},
+          BoundaryView{m_dynamic.positions().data(), m_dynamic.volumes().data(), m_dynamic.velocities().data(),
+                       m_dynamic.empty() ? nullptr : &m_dynamicNeighbors}};
 }
 
 void Simulation::computeDensity() {
   ScopedPhaseTimer timer(m_profile, Phase::Density);
   const Vec3* x = positions().data();
-  const Vec3* xb = m_boundary.positions().data();
-  const Real* psi = m_boundary.volumes().data();
   Real* rho = m_fluid.get(m_density).data();
   const Real m = m_mass;
   const Real rho0 = m_parameters.restDensity;
+  const auto views = boundaryViews();
   std::visit(
       [&](const auto& kernels) {
         const auto& w = kernels.density;
@@ -122,7 +138,10 @@ void Simulation::computeDensity() {
           Real fluidSum = 0;
           for (const std::uint32_t j : m_fluidNeighbors.of(i)) fluidSum += w.value((xi - x[j]).norm());
           Real boundarySum = 0;
-          for (const std::uint32_t b : m_boundaryNeighbors.of(i)) boundarySum += psi[b] * w.value((xi - xb[b]).norm());
+          for (const BoundaryView& view : views) {
+            if (!view.neighbors) continue;
+            for (const std::uint32_t b : view.neighbors->of(i)) boundarySum += view.psi[b] * w.value((xi - view.x[b]).norm());
+          }
           rho[i] = self + m * fluidSum + rho0 * boundarySum;  // Akinci et al. 2012, eq. (6)
         });
       },
@@ -172,14 +191,13 @@ void Simulation::computeAccelerations() {
   const Vec3* v = velocities().data();
   const Real* rho = densities().data();
   const Real* p = pressures().data();
-  const Vec3* xb = m_boundary.positions().data();
-  const Real* psi = m_boundary.volumes().data();
   Vec3* a = m_fluid.get(m_acceleration).data();
   const Real m = m_mass;
   const Real nu = m_parameters.viscosity;
   const Real nuWall = m_parameters.effectiveWallViscosity();
   const Vec3 g = m_parameters.gravity;
   const WallRepulsion repulsion = wallRepulsion();
+  const auto views = boundaryViews();
   auto run = [&](const auto& kernels, const auto& pressure, auto withViscosity) {
     constexpr bool kViscous = decltype(withViscosity)::value;
     const auto& gradW = kernels.gradient;
@@ -198,17 +216,23 @@ void Simulation::computeAccelerations() {
         if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / rho[j]) * (v[j] - vi);
       }
       Vec3 wallGradientSum = Vec3::Zero();  // sum_b psi_b grad W_ib
-      Real wallLaplacianSum = 0;            // sum_b psi_b lap W_ib
+      Vec3 wallFriction = Vec3::Zero();     // sum_b psi_b (v_b - v_i) lap W_ib
       Vec3 repulsionSum = Vec3::Zero();     // sum_b (1 - r/dx)^2 / r x_ib
-      for (const std::uint32_t b : m_boundaryNeighbors.of(i)) {
-        const Vec3 rib = xi - xb[b];
-        const Real r = rib.norm();
-        wallGradientSum += psi[b] * gradW.gradient(rib, r);
-        if constexpr (kViscous) wallLaplacianSum += psi[b] * viscW.laplacian(r);
-        repulsionSum += repulsion.weight(r) * rib;
+      for (const BoundaryView& view : views) {
+        if (!view.neighbors) continue;
+        for (const std::uint32_t b : view.neighbors->of(i)) {
+          const Vec3 rib = xi - view.x[b];
+          const Real r = rib.norm();
+          wallGradientSum += view.psi[b] * gradW.gradient(rib, r);
+          if constexpr (kViscous) {
+            const Vec3 relative = view.v ? Vec3(view.v[b] - vi) : Vec3(-vi);
+            wallFriction += (view.psi[b] * viscW.laplacian(r)) * relative;
+          }
+          repulsionSum += repulsion.weight(r) * rib;
+        }
       }
       Vec3 ai = g - pressureSum - pressure.wall(pi, rhoi) * wallGradientSum + repulsion.strength * repulsionSum;
-      if constexpr (kViscous) ai += nu * m * viscositySum - nuWall * wallLaplacianSum * vi;  // eq. (14)
+      if constexpr (kViscous) ai += nu * m * viscositySum + nuWall * wallFriction;  // eq. (14)
       a[i] = ai;
     });
   };
@@ -224,49 +248,61 @@ void Simulation::computeAccelerations() {
       m_kernels);
 }
 
-void Simulation::computeBoundaryForces() {
-  ScopedPhaseTimer timer(m_profile, Phase::BoundaryForces);
+void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, NeighborList& transpose,
+                                 std::vector<Vec3>& out) const {
   // Transpose the fluid -> boundary lists (a counting sort over the pairs, in
   // fluid order), then gather per boundary particle: no scatter, no atomics.
-  const std::size_t nb = m_boundary.size();
-  auto& t = m_boundaryToFluid;
-  t.offsets.assign(nb + 1, 0);
-  for (const std::uint32_t b : m_boundaryNeighbors.indices) ++t.offsets[b + 1];
-  for (std::size_t b = 0; b < nb; ++b) t.offsets[b + 1] += t.offsets[b];
-  t.indices.resize(m_boundaryNeighbors.pairCount());
+  const NeighborList& forward = *view.neighbors;
+  auto& t = transpose;
+  t.offsets.assign(count + 1, 0);
+  for (const std::uint32_t b : forward.indices) ++t.offsets[b + 1];
+  for (std::size_t b = 0; b < count; ++b) t.offsets[b + 1] += t.offsets[b];
+  t.indices.resize(forward.pairCount());
   std::vector<std::uint32_t> fill(t.offsets.begin(), t.offsets.end() - 1);
   for (std::size_t i = 0; i < m_fluid.size(); ++i)
-    for (const std::uint32_t b : m_boundaryNeighbors.of(i)) t.indices[fill[b]++] = static_cast<std::uint32_t>(i);
+    for (const std::uint32_t b : forward.of(i)) t.indices[fill[b]++] = static_cast<std::uint32_t>(i);
 
   const Vec3* x = positions().data();
   const Vec3* v = velocities().data();
   const Real* rho = densities().data();
   const Real* p = pressures().data();
-  const Vec3* xb = m_boundary.positions().data();
-  const Real* psi = m_boundary.volumes().data();
   const Real m = m_mass;
   const Real nuWall = m_parameters.effectiveWallViscosity();
   const WallRepulsion repulsion = wallRepulsion();
-  m_boundaryForces.resize(nb);
+  out.resize(count);
   std::visit(
       [&](const auto& kernels) {
         withPressureForm(m_parameters, m, [&](const auto& pressure) {
-          m_executor.forEach(nb, [&](std::size_t b) {
+          m_executor.forEach(count, [&](std::size_t b) {
             Vec3 force = Vec3::Zero();
             for (const std::uint32_t i : t.of(b)) {
-              const Vec3 rib = x[i] - xb[b];
+              const Vec3 rib = x[i] - view.x[b];
               const Real r = rib.norm();
-              // Reaction -m a_i(b) of the pressure and friction terms above.
-              force += (m * pressure.wall(p[i], rho[i]) * psi[b]) * kernels.gradient.gradient(rib, r);
-              if (nuWall > 0) force += (m * nuWall * psi[b] * kernels.viscosity.laplacian(r)) * v[i];
+              // Reaction -m a_i(b) of the pressure, friction and repulsion terms above.
+              force += (m * pressure.wall(p[i], rho[i]) * view.psi[b]) * kernels.gradient.gradient(rib, r);
+              if (nuWall > 0) {
+                const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
+                force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;
+              }
               force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
             }
-            m_boundaryForces[b] = force;
+            out[b] = force;
           });
         });
       },
       m_kernels);
+}
+
+void Simulation::computeBoundaryForces() {
+  ScopedPhaseTimer timer(m_profile, Phase::BoundaryForces);
+  gatherReactions(boundaryViews()[0], m_boundary.size(), m_boundaryToFluid, m_boundaryForces);
   m_boundaryForcesStep = m_steps + 1;  // the step being taken
+}
+
+void Simulation::computeBodyForces() {
+  ScopedPhaseTimer timer(m_profile, Phase::BoundaryForces);
+  gatherReactions(boundaryViews()[1], m_dynamic.size(), m_dynamicToFluid, m_dynamicForces);
+  m_dynamic.sumReactions(m_dynamicForces);
 }
 
 Simulation::WallRepulsion Simulation::wallRepulsion() const {
@@ -280,8 +316,10 @@ Real Simulation::chooseTimeStep() const {
   const Real h = Real(0.5) * m_parameters.supportRadius();
   const auto v = velocities();
   const auto a = accelerations();
-  const Real vMax = static_cast<Real>(
-      std::sqrt(m_executor.reduceMax(v.size(), 0.0, [&](std::size_t i) { return v[i].squaredNorm(); })));
+  const auto vb = m_dynamic.velocities();  // moving walls count as flow speed
+  const Real vMax = static_cast<Real>(std::sqrt(std::max(
+      m_executor.reduceMax(v.size(), 0.0, [&](std::size_t i) { return v[i].squaredNorm(); }),
+      m_executor.reduceMax(vb.size(), 0.0, [&](std::size_t i) { return vb[i].squaredNorm(); }))));
   const Real aMax = static_cast<Real>(
       std::sqrt(m_executor.reduceMax(a.size(), 0.0, [&](std::size_t i) { return a[i].squaredNorm(); })));
   Real dt = limits.maxTimeStep;

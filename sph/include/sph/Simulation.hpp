@@ -41,7 +41,10 @@
 #include <span>
 #include <vector>
 
+#include <array>
+
 #include "sph/BlowUpGuard.hpp"
+#include "sph/DynamicBoundary.hpp"
 #include "sph/Executor.hpp"
 #include "sph/FluidParameters.hpp"
 #include "sph/NeighborList.hpp"
@@ -57,8 +60,10 @@ class Simulation {
   /// Takes the fluid particles (at rest) and a boundary whose objects are
   /// added; finalizes the boundary (volumes, grid). Throws
   /// std::invalid_argument for impossible parameters.
+  /// `bodies`: moving boundaries (rigid bodies), empty for none; a scene
+  /// without bodies pays nothing for them.
   Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions, StaticBoundary boundary,
-             const GuardSettings& guard, Executor executor);
+             const GuardSettings& guard, Executor executor, DynamicBoundary bodies = {});
 
   /// Advances by one adaptive time step. Returns the violation, if the guard
   /// found one; the state is then that of the failed step.
@@ -77,6 +82,9 @@ class Simulation {
   const StaticBoundary& boundary() const { return m_boundary; }
   const NeighborList& fluidNeighbors() const { return m_fluidNeighbors; }
   const NeighborList& boundaryNeighbors() const { return m_boundaryNeighbors; }
+  /// Bodies: set their state before step(); read force() and torque() after.
+  DynamicBoundary& bodies() { return m_dynamic; }
+  const DynamicBoundary& bodies() const { return m_dynamic; }
 
   const ParticleStore& fluid() const { return m_fluid; }
   std::size_t fluidCount() const { return m_fluid.size(); }
@@ -109,6 +117,18 @@ class Simulation {
   };
   WallRepulsion wallRepulsion() const;
 
+  /// A boundary set as the fluid passes see it; v == nullptr: static.
+  struct BoundaryView {
+    const Vec3* x;
+    const Real* psi;
+    const Vec3* v;
+    const NeighborList* neighbors;  ///< fluid -> this set; nullptr: none
+  };
+  std::array<BoundaryView, 2> boundaryViews() const;  ///< static, dynamic
+  void gatherReactions(const BoundaryView& view, std::size_t count, NeighborList& transpose,
+                       std::vector<Vec3>& out) const;
+  void computeBodyForces();
+
   void updateNeighbors();
   void computeDensity();
   void computePressure();
@@ -133,6 +153,11 @@ class Simulation {
   NeighborList m_fluidNeighbors;     // fluid i -> fluid j
   NeighborList m_boundaryNeighbors;  // fluid i -> boundary b
   NeighborList m_boundaryToFluid;    // boundary b -> fluid i (transpose), when recording
+  DynamicBoundary m_dynamic;
+  UniformGrid m_dynamicGrid;
+  NeighborList m_dynamicNeighbors;   // fluid i -> body particle b
+  NeighborList m_dynamicToFluid;     // transpose
+  std::vector<Vec3> m_dynamicForces;  // reaction on each body particle
   bool m_recordBoundaryForces = false;
   std::vector<Vec3> m_boundaryForces;
   std::uint64_t m_boundaryForcesStep = 0;

@@ -28,6 +28,7 @@
 #include <span>
 #include <vector>
 
+#include "sph/BoundaryVolumeCalibration.hpp"
 #include "sph/Real.hpp"
 #include "sph/UniformGrid.hpp"
 
@@ -61,27 +62,6 @@ class StaticBoundary {
   UniformGrid m_grid;
   bool m_finalized = false;
 };
-
-/// The calibration lambda described above, from lattice sums of `kernel`.
-template <class Kernel>
-double flatWallVolumeCalibration(const Kernel& kernel, Real particleSpacing) {
-  const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
-  auto planeSum = [&](int layer) {  // S(layer dx), in 1/m^3
-    double sum = 0;
-    for (int a = -reach; a <= reach; ++a)
-      for (int b = -reach; b <= reach; ++b) {
-        const double r = particleSpacing * std::sqrt(double(a * a + b * b + layer * layer));
-        sum += kernel.value(static_cast<Real>(r));
-      }
-    return sum;
-  };
-  double missing = 0;
-  for (int k = 1; k <= reach; ++k) missing += planeSum(k);
-  const double s1 = planeSum(1);
-  // The fluid misses dx^3 * sum_k S(k); eq. 4 supplies S(dx) / S(0).
-  const double volume = double(particleSpacing) * particleSpacing * particleSpacing;
-  return s1 > 0 ? volume * missing * planeSum(0) / s1 : 1.0;
-}
 
 template <class Kernel>
 void StaticBoundary::finalize(const Kernel& kernel, Real particleSpacing, Real cellSize) {

@@ -1,0 +1,102 @@
+#pragma once
+/// The rigid-body side: a Bullet btDiscreteDynamicsWorld with the bodies of a
+/// scene, each also sampled by boundary particles for the fluid.
+///
+/// Stepping contract (FluidBodyCoupling): every fluid step of length dt,
+///   1. the fluid force and torque of the last fluid step are applied with
+///      applyCentralForce / applyTorque (Bullet accumulates them),
+///   2. stepSimulation(dt, 0) advances exactly one internal step of dt
+///      (maxSubSteps = 0 is Bullet's variable-step mode: no fixed 1/60 s
+///      sub-steps, no interpolation, never zero steps for dt > 0),
+///   3. Bullet clears the applied forces at the end of stepSimulation, so
+///      each force acts during exactly one step.
+/// Gravity on the bodies is Bullet's own; tank walls and static obstacles are
+/// static Bullet bodies, so Bullet handles body-wall and body-body contact.
+/// btScalar is float (Debian's libbullet-dev).
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "sph/Real.hpp"
+
+namespace sph::coupling {
+
+struct BoxShape {
+  Vec3 size = Vec3::Constant(Real(0.1));  ///< full edge lengths [m]
+};
+struct SphereShape {
+  Real radius = Real(0.05);  ///< [m]
+};
+struct CylinderShape {
+  Real radius = Real(0.05);  ///< [m]
+  Real height = Real(0.1);   ///< along the body's z axis [m]
+};
+using Shape = std::variant<BoxShape, SphereShape, CylinderShape>;
+
+/// Volume [m^3] of a shape.
+double shapeVolume(const Shape& shape);
+/// True if the body-frame point lies inside the shape grown by `margin` [m].
+bool shapeContains(const Shape& shape, const Vec3& local, Real margin);
+
+struct RigidBodyDef {
+  Shape shape = BoxShape{};
+  Real density = 500;  ///< [kg/m^3]; used unless mass > 0
+  Real mass = 0;       ///< [kg]
+  Vec3 position = Vec3::Zero();  ///< centre of mass [m]
+  Eigen::Quaternion<Real> orientation = Eigen::Quaternion<Real>::Identity();
+  Vec3 linearVelocity = Vec3::Zero();   ///< [m/s]
+  Vec3 angularVelocity = Vec3::Zero();  ///< [rad/s]
+  bool dynamic = true;  ///< false: fixed in place (still reports fluid loads)
+  Real friction = Real(0.5);     ///< Bullet contact friction
+  Real restitution = Real(0.1);  ///< Bullet contact restitution
+};
+
+class RigidBodyWorld {
+ public:
+  explicit RigidBodyWorld(const Vec3& gravity);
+  ~RigidBodyWorld();
+  RigidBodyWorld(const RigidBodyWorld&) = delete;
+  RigidBodyWorld& operator=(const RigidBodyWorld&) = delete;
+
+  /// Adds a body; returns its index.
+  std::size_t addBody(const RigidBodyDef& def);
+  /// Adds a static axis-aligned box (tank wall, obstacle) that bodies collide with.
+  void addStaticBox(const Aabb& box);
+  /// The five static walls of an open-top tank with inner size `inner`, each
+  /// `thickness` [m] thick.
+  void addTankWalls(const Aabb& inner, Real thickness);
+
+  std::size_t bodyCount() const { return m_bodies.size(); }
+  const RigidBodyDef& definition(std::size_t body) const { return m_defs[body]; }
+  double mass(std::size_t body) const;
+
+  Vec3 position(std::size_t body) const;
+  Eigen::Quaternion<Real> orientation(std::size_t body) const;
+  Vec3 linearVelocity(std::size_t body) const;
+  Vec3 angularVelocity(std::size_t body) const;
+
+  /// Applies a force through the centre of mass [N] and a torque [N m] for
+  /// the next step only.
+  void applyWrench(std::size_t body, const Vec3& force, const Vec3& torque);
+  /// One step of exactly dt [s] (see the contract above).
+  void step(double dt);
+
+ private:
+  std::unique_ptr<btDefaultCollisionConfiguration> m_configuration;
+  std::unique_ptr<btCollisionDispatcher> m_dispatcher;
+  std::unique_ptr<btBroadphaseInterface> m_broadphase;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> m_solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> m_world;
+  std::vector<std::unique_ptr<btCollisionShape>> m_shapes;
+  std::vector<std::unique_ptr<btDefaultMotionState>> m_motionStates;
+  std::vector<std::unique_ptr<btRigidBody>> m_bodies;
+  std::vector<std::unique_ptr<btRigidBody>> m_static;
+  std::vector<RigidBodyDef> m_defs;
+};
+
+}  // namespace sph::coupling

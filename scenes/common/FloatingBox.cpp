@@ -1,0 +1,95 @@
+#include "FloatingBox.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sph/BoxSampling.hpp"
+#include "sph/FluidSampler.hpp"
+
+namespace sph::scenes {
+
+namespace {
+void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+}  // namespace
+
+std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
+  const Real dx = def.particleSpacing;
+  require(dx > 0, "--dx must be positive");
+  require((def.tank.array() > 0).all(), "--tank sizes must be positive");
+  require(def.waterDepth > 0 && def.waterDepth < def.tank.z(), "--water-depth must lie in (0, tank height)");
+  require((def.boxSize.array() > 0).all(), "--box-size must be positive");
+  require(def.boxDensity > 0 && def.boxDensity <= 20000, "--box-density must lie in (0, 20000] kg/m^3");
+  require(def.boxes >= 1 && def.boxes <= 64, "--boxes must lie in [1, 64]");
+  require(4 * dx <= def.tank.minCoeff() && 2 * dx <= def.boxSize.minCoeff(), "--dx is too coarse for the tank or the box");
+  require(Real(def.boxes) * def.boxSize.x() < def.tank.x() && def.boxSize.y() < def.tank.y(),
+          "--boxes/--box-size: the boxes do not fit side by side in the tank");
+  require(std::abs(def.tiltDegrees) <= 90, "--tilt must lie in [-90, 90] degrees");
+
+  auto scene = std::make_unique<FloatingBox>();
+  const int layers = particlesAcross(def.waterDepth, dx);
+  scene->waterDepth = Real(layers) * dx;
+  scene->tankInner = Aabb{Vec3::Zero(), def.tank};
+
+  FluidParameters fluid;
+  fluid.particleSpacing = dx;
+  const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * 9.81) * scene->waterDepth);
+  fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
+  fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
+  fluid.wallViscosity = 0;
+
+  scene->world = std::make_unique<coupling::RigidBodyWorld>(fluid.gravity);
+  scene->world->addTankWalls(scene->tankInner, Real(0.1));
+  const Real centreZ = def.boxZ ? *def.boxZ : scene->waterDepth + Real(0.5) * def.boxSize.z() + Real(0.5) * dx;
+  require(centreZ > 0 && centreZ < def.tank.z(), "--box-z must lie inside the tank");
+  const Real gap = (def.tank.x() - Real(def.boxes) * def.boxSize.x()) / Real(def.boxes + 1);
+  for (int k = 0; k < def.boxes; ++k) {
+    coupling::RigidBodyDef body;
+    body.shape = coupling::BoxShape{def.boxSize};
+    body.density = def.boxDensity;
+    body.dynamic = !def.fixedBoxes;
+    body.position = Vec3(gap + (gap + def.boxSize.x()) * Real(k) + Real(0.5) * def.boxSize.x(), Real(0.5) * def.tank.y(),
+                         centreZ);
+    body.orientation = Eigen::Quaternion<Real>(Eigen::AngleAxis<Real>(def.tiltDegrees * kPi / 180, Vec3::UnitX()));
+    scene->world->addBody(body);
+  }
+
+  auto water = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(def.tank.x(), def.tank.y(), scene->waterDepth)}, dx);
+  water = coupling::removeFluidInBodies(water, *scene->world, dx);
+  StaticBoundary walls;
+  walls.addObject(sampleTankWalls(scene->tankInner, dx));
+  GuardSettings guard;
+  const Real margin = fluid.supportRadius();
+  guard.domain = Aabb{scene->tankInner.lower - Vec3::Constant(margin),
+                      scene->tankInner.upper + Vec3(margin, margin, c0 * c0 / Real(2 * 9.81))};
+  guard.spillHeight = def.tank.z();
+  guard.maxSpeed = c0;
+  scene->simulation.emplace(fluid, water, std::move(walls), guard, Executor(def.threads),
+                            coupling::sampleBodies(*scene->world, dx));
+  scene->coupling = std::make_unique<coupling::FluidBodyCoupling>(*scene->world, *scene->simulation);
+  return scene;
+}
+
+double waterLevel(const FloatingBox& scene) {
+  const FluidSampler sampler(*scene.simulation);
+  const Real dx = scene.simulation->parameters().particleSpacing;
+  const Vec3& size = scene.tankInner.upper;
+  // Near a corner, two spacings from the walls, away from the boxes.
+  return sampler.waterHeight(Real(2) * dx + Real(0.5) * dx, Real(2.5) * dx, 0, size.z());
+}
+
+double draft(const FloatingBox& scene, std::size_t box) {
+  const auto& def = scene.world->definition(box);
+  const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(def.shape).size;
+  const auto q = scene.world->orientation(box);
+  const Vec3 c = scene.world->position(box);
+  double lowest = 1e30;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 local(corner & 1 ? half.x() : -half.x(), corner & 2 ? half.y() : -half.y(), corner & 4 ? half.z() : -half.z());
+    lowest = std::min(lowest, double((c + q * local).z()));
+  }
+  return waterLevel(scene) - lowest;
+}
+
+}  // namespace sph::scenes

@@ -1,0 +1,152 @@
+// floating-box: a box lighter than water dropped onto still water settles at
+// the Archimedes draft d = (rho_body / rho0) * height and floats upright;
+// two-way coupling with Bullet. Reference: Archimedes' principle.
+// Runtime with the defaults (dx 0.025 m, ~31,000 particles, 3 s): a few minutes on 2 cores.
+
+#include <cmath>
+#include <cstdio>
+
+#include "FloatingBox.hpp"
+#include "SceneCommandLine.hpp"
+#include "SceneRunner.hpp"
+#include "sph/output/BodyMeshWriter.hpp"
+#include "sph/output/CsvTable.hpp"
+#include "sph/output/PvdSeries.hpp"
+
+using namespace sph;
+using namespace sph::scenes;
+
+int main(int argc, char** argv) {
+  FloatingBoxDef def;
+  def.particleSpacing = Real(0.025);
+  CommonOptions options;
+  options.particleSpacing = def.particleSpacing;
+  options.endTime = 3;
+  options.fps = 25;
+  std::vector<double> tank{def.tank.x(), def.tank.y(), def.tank.z()};
+  std::vector<double> boxSize{def.boxSize.x(), def.boxSize.y(), def.boxSize.z()};
+  double density = def.boxDensity, depth = def.waterDepth, tilt = 0, boxZ = -1, alpha = def.artificialViscosity;
+  int boxes = 1;
+  CLI::App app("floating-box: boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet "
+               "bodies act on each other every step. Solver: wcsph (default) or classic.",
+               "floating-box");
+  addCommonOptions(app, options);
+  app.add_option("--tank", tank, "tank inner size LX LY LZ [m]")->expected(3)->check(positive())->capture_default_str();
+  app.add_option("--water-depth", depth, "water depth [m]")->check(positive())->capture_default_str();
+  app.add_option("--box-size", boxSize, "box SX SY SZ [m]")->expected(3)->check(positive())->capture_default_str();
+  app.add_option("--box-density", density, "box density [kg/m^3], (0, 20000]")->check(positive())->capture_default_str();
+  app.add_option("--box-z", boxZ, "height of the box centre above the floor at the start [m] (default: on the surface)")
+      ->check(positive());
+  app.add_option("--tilt", tilt, "initial rotation about the x axis [deg], [-90, 90]")->capture_default_str();
+  app.add_option("--boxes", boxes, "number of boxes, side by side along x, [1, 64]")->capture_default_str();
+  app.add_option("--alpha", alpha, "artificial viscosity alpha: nu = alpha h c0 / 10")->check(nonNegative())->capture_default_str();
+  if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
+
+  def.particleSpacing = Real(options.particleSpacing);
+  def.tank = Vec3(Real(tank[0]), Real(tank[1]), Real(tank[2]));
+  def.boxSize = Vec3(Real(boxSize[0]), Real(boxSize[1]), Real(boxSize[2]));
+  def.boxDensity = Real(density);
+  def.waterDepth = Real(depth);
+  def.tiltDegrees = Real(tilt);
+  def.boxes = boxes;
+  def.artificialViscosity = Real(alpha);
+  if (boxZ > 0) def.boxZ = Real(boxZ);
+  def.eos = eosForSolver(options.solver);
+  def.threads = options.threads;
+  std::unique_ptr<FloatingBox> scene;
+  try {
+    scene = buildFloatingBox(def);
+  } catch (const std::invalid_argument& e) {
+    return reportBadInput("floating-box", e.what());
+  }
+  Simulation& sim = *scene->simulation;
+  coupling::RigidBodyWorld& world = *scene->world;
+
+  SceneHooks hooks;
+  hooks.step = [&] { return scene->coupling->step(); };
+  std::optional<SceneRunner> runner;
+  ProbeSet probes;
+  probes.columns = {"water_level"};
+  probes.interval = 0.01;
+  for (std::size_t b = 0; b < world.bodyCount(); ++b) probes.columns.push_back("draft_" + std::to_string(b));
+  probes.sample = [&](const FluidSampler&) {
+    std::vector<double> values{waterLevel(*scene)};
+    for (std::size_t b = 0; b < world.bodyCount(); ++b) values.push_back(draft(*scene, b));
+    return values;
+  };
+  try {
+    runner.emplace("floating-box", sim, options, probes, SceneHooks{});
+  } catch (const std::runtime_error& e) {
+    return reportBadInput("floating-box", std::string("--out: ") + e.what());
+  }
+  std::vector<std::string> columns{"time"};
+  for (std::size_t b = 0; b < world.bodyCount(); ++b)
+    for (const char* name : {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy",
+                             "fz", "tx", "ty", "tz"})
+      columns.push_back(std::string(name) + "_" + std::to_string(b));
+  output::CsvTable bodiesCsv(runner->folder() / "bodies.csv", columns);
+  output::PvdSeries bodiesPvd(runner->folder() / "bodies.pvd");
+  hooks.onSample = [&](double t) {
+    if (options.noOutput) return;
+    std::vector<double> row{t};
+    for (std::size_t b = 0; b < world.bodyCount(); ++b) {
+      const Vec3 x = world.position(b), v = world.linearVelocity(b), w = world.angularVelocity(b);
+      const auto q = world.orientation(b);
+      const Vec3 f = sim.bodies().force(std::uint32_t(b)), tau = sim.bodies().torque(std::uint32_t(b));
+      for (double value : {double(x.x()), double(x.y()), double(x.z()), double(q.w()), double(q.x()), double(q.y()),
+                           double(q.z()), double(v.x()), double(v.y()), double(v.z()), double(w.x()), double(w.y()),
+                           double(w.z()), double(f.x()), double(f.y()), double(f.z()), double(tau.x()),
+                           double(tau.y()), double(tau.z())})
+        row.push_back(value);
+    }
+    bodiesCsv.addRow(row);
+  };
+  hooks.onFrame = [&](std::size_t frame, double t) {
+    std::vector<output::PosedBox> posed;
+    for (std::size_t b = 0; b < world.bodyCount(); ++b)
+      posed.push_back({world.position(b), world.orientation(b), std::get<coupling::BoxShape>(world.definition(b).shape).size,
+                       world.linearVelocity(b), sim.bodies().force(std::uint32_t(b))});
+    const std::string name = output::frameFileName("bodies", frame);
+    output::writeBoxesVtp(runner->folder() / name, posed);
+    bodiesPvd.add(t, name);
+    bodiesCsv.flush();
+  };
+  runner.emplace("floating-box", sim, options, probes, hooks);
+
+  std::printf("floating-box: %zu fluid particles, %zu boundary + %zu body particles, %zu box(es) of %.0f kg/m^3, "
+              "dx %.4g m, c0 %.3g m/s, %d thread(s)\n",
+              sim.fluidCount(), sim.boundary().size(), sim.bodies().size(), world.bodyCount(), double(density),
+              double(def.particleSpacing), double(soundSpeed(sim.parameters().eos)), sim.executor().threads());
+  const SceneReport report = runner->run();
+  if (!options.noOutput) bodiesCsv.flush();
+  const double expected = double(density) / 1000.0 * boxSize[2];
+  nlohmann::json validation;
+  double worst = 0;
+  std::string drafts;
+  for (std::size_t b = 0; b < world.bodyCount(); ++b) {
+    const double d = draft(*scene, b);
+    const Vec3 up = world.orientation(b) * Vec3::UnitZ();
+    const double tiltNow = std::acos(std::clamp(double(up.z()), -1.0, 1.0)) * 180 / M_PI;
+    validation["draft"].push_back(d);
+    validation["tilt_degrees"].push_back(tiltNow);
+    worst = std::max(worst, std::abs(d - expected));
+    char text[96];
+    std::snprintf(text, sizeof(text), " %.4f m (tilt %.1f deg)", d, tiltNow);
+    drafts += text;
+  }
+  validation["archimedes_draft"] = expected;
+  validation["worst_draft_error"] = worst;
+  validation["coupling_seconds"] = scene->coupling->couplingSeconds();
+  runner->writeSummary({{"validation", validation}}, report);
+  if (report.failure) {
+    std::fprintf(stderr, "floating-box: blow-up at step %llu (t = %.5g s): %s: %s\n",
+                 static_cast<unsigned long long>(sim.stepCount()), sim.time(), report.failure->check.c_str(),
+                 report.failure->message.c_str());
+    return kExitBlowUp;
+  }
+  std::printf("floating-box: %llu steps, %.1f s wall (coupling %.2f s), %.3g particle-updates/s; draft%s vs "
+              "Archimedes %.4f m\n",
+              static_cast<unsigned long long>(sim.stepCount()), report.wallSeconds, scene->coupling->couplingSeconds(),
+              double(sim.fluidCount()) * double(sim.stepCount()) / report.wallSeconds, drafts.c_str(), expected);
+  return 0;
+}
