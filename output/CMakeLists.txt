@@ -4,6 +4,7 @@ add_library(output
   src/BodyMeshWriter.cpp
   src/CsvTable.cpp
   src/ParticleFrameWriter.cpp
+  src/PolyDataFile.cpp
   src/PvdSeries.cpp
 )
 target_include_directories(output PUBLIC include)

@@ -1,6 +1,6 @@
 #include "sph/output/BodyMeshWriter.hpp"
 
-#include <unistd.h>
+#include "PolyDataFile.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -9,11 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
-#include <stdexcept>
-#include <string>
-#include <system_error>
 
 namespace sph::output {
 
@@ -52,19 +48,7 @@ void writeBoxesVtp(const std::filesystem::path& path, const std::vector<PosedBox
   mesh->GetCellData()->AddArray(ids);
   mesh->GetCellData()->AddArray(velocity);
   mesh->GetCellData()->AddArray(force);
-  const auto temporary = path.parent_path() / (path.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporary.string().c_str());
-  writer->SetInputData(mesh);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  std::error_code error;
-  if (writer->Write() != 1) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot write '" + path.string() + "'");
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "' to '" + path.string() + "'");
+  writePolyDataAtomically(mesh, path);
 }
 
 }  // namespace sph::output

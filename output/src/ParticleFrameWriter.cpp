@@ -1,5 +1,7 @@
 #include "sph/output/ParticleFrameWriter.hpp"
 
+#include "PolyDataFile.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
@@ -7,13 +9,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTypeUInt32Array.h>
-#include <vtkXMLPolyDataWriter.h>
 
-#include <stdexcept>
-#include <string>
-#include <system_error>
-
-#include <unistd.h>
 
 namespace sph::output {
 
@@ -69,23 +65,6 @@ void addIds(vtkPolyData* polyData, const char* name, std::span<const std::uint32
   polyData->GetPointData()->AddArray(array);
 }
 
-void writeAtomically(vtkPolyData* polyData, const std::filesystem::path& path) {
-  const auto temporary = path.parent_path() / (path.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporary.string().c_str());
-  writer->SetInputData(polyData);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  const int ok = writer->Write();
-  std::error_code error;
-  if (ok != 1) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot write '" + path.string() + "'");
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "' to '" + path.string() + "'");
-}
-
 }  // namespace
 
 void writeFluidVtp(const std::filesystem::path& path, const Simulation& simulation) {
@@ -94,14 +73,14 @@ void writeFluidVtp(const std::filesystem::path& path, const Simulation& simulati
   addScalars(polyData, "pressure", simulation.pressures());
   addScalars(polyData, "density", simulation.densities());
   addIds(polyData, "id", simulation.fluid().ids());
-  writeAtomically(polyData, path);
+  writePolyDataAtomically(polyData, path);
 }
 
 void writeBoundaryVtp(const std::filesystem::path& path, const StaticBoundary& boundary) {
   auto polyData = pointCloud(boundary.positions());
   addIds(polyData, "object", boundary.objects());
   addScalars(polyData, "volume", boundary.volumes());
-  writeAtomically(polyData, path);
+  writePolyDataAtomically(polyData, path);
 }
 
 }  // namespace sph::output

@@ -1,6 +1,7 @@
 #include "SceneCommandLine.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 namespace sph::scenes {
@@ -23,6 +24,13 @@ int parseCommandLine(CLI::App& app, int argc, char** argv) {
 int reportBadInput(const std::string& scene, const std::string& message) {
   std::cerr << scene << ": error: " << message << "\n";
   return kExitBadInput;
+}
+
+int reportBlowUp(const std::string& scene, unsigned long long step, double time, const std::string& check,
+                 const std::string& message) {
+  std::fprintf(stderr, "%s: blow-up at step %llu (t = %.5g s): %s: %s\n", scene.c_str(), step, time, check.c_str(),
+               message.c_str());
+  return kExitBlowUp;
 }
 
 namespace {

@@ -21,6 +21,11 @@ int parseCommandLine(CLI::App& app, int argc, char** argv);
 /// Prints "<scene>: error: <message>" to stderr and returns kExitBadInput.
 int reportBadInput(const std::string& scene, const std::string& message);
 
+/// Prints "<scene>: blow-up at step N (t = T s): <check>: <message>" and
+/// returns kExitBlowUp.
+int reportBlowUp(const std::string& scene, unsigned long long step, double time, const std::string& check,
+                 const std::string& message);
+
 /// A validator accepting numbers in (0, inf).
 CLI::Validator positive();
 /// A validator accepting numbers in [0, inf).

@@ -62,6 +62,7 @@ SceneReport SceneRunner::run() {
   const auto start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto sampleProbes = [&] {
+    const auto begin = std::chrono::steady_clock::now();
     const FluidSampler sampler(sim);
     std::vector<double> row{sim.time()};
     if (m_probes.sample) {
@@ -71,15 +72,18 @@ SceneReport SceneRunner::run() {
     report.probeRows.push_back(row);
     if (write) probeTable.addRow(row);
     if (m_hooks.onSample) m_hooks.onSample(sim.time());
+    report.outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
   auto writeFrame = [&] {
     if (!write) return;
+    const auto begin = std::chrono::steady_clock::now();
     const std::string name = output::frameFileName("fluid", report.frames);
     output::writeFluidVtp(m_folder / name, sim);
     series.add(sim.time(), name);
     probeTable.flush();
     if (m_hooks.onFrame) m_hooks.onFrame(report.frames, sim.time());
     ++report.frames;
+    report.outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
   auto progress = [&](bool last) {
     const double seconds = wall();
@@ -164,6 +168,7 @@ nlohmann::json SceneRunner::summary(const SceneReport& report) const {
       report.wallSeconds > 0 ? double(sim.fluidCount()) * double(sim.stepCount()) / report.wallSeconds : 0.0;
   nlohmann::json phases;
   for (std::size_t k = 0; k < kPhaseNames.size(); ++k) phases[std::string(kPhaseNames[k])] = sim.profile().seconds[k];
+  phases["output"] = report.outputSeconds;
   j["phase_seconds"] = phases;
   j["density_error"] = {{"max", report.worstDensityError.max},
                         {"max_of_mean", report.worstDensityError.mean},

@@ -57,6 +57,7 @@ struct ProbeSet {
 struct SceneReport {
   std::optional<GuardViolation> failure;
   double wallSeconds = 0;
+  double outputSeconds = 0;  ///< writing frames and sampling probes
   std::size_t frames = 0;
   DensityErrorStats worstDensityError;  ///< max over samples of mean and of max
   double meanDensityError = 0;          ///< mean over samples of the mean error

@@ -71,12 +71,8 @@ int main(int argc, char** argv) {
   const SceneReport report = runner->run();
   const nlohmann::json validation = compareWithKleefsman2005(*scene, report);
   runner->writeSummary({{"validation", validation}}, report);
-  if (report.failure) {
-    std::fprintf(stderr, "dam-break-on-obstacle: blow-up at step %llu (t = %.5g s): %s: %s\n",
-                 static_cast<unsigned long long>(sim.stepCount()), sim.time(), report.failure->check.c_str(),
-                 report.failure->message.c_str());
-    return kExitBlowUp;
-  }
+  if (report.failure)
+    return reportBlowUp("dam-break-on-obstacle", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::string heights;
   if (validation.contains("height_rms_error_0_2s"))
     for (const auto& [name, value] : validation["height_rms_error_0_2s"].items()) {

@@ -77,12 +77,8 @@ int main(int argc, char** argv) {
     }
   }
   runner->writeSummary({{"validation", validation}}, report);
-  if (report.failure) {
-    std::fprintf(stderr, "dam-break: blow-up at step %llu (t = %.5g s): %s: %s\n",
-                 static_cast<unsigned long long>(sim.stepCount()), sim.time(), report.failure->check.c_str(),
-                 report.failure->message.c_str());
-    return kExitBlowUp;
-  }
+  if (report.failure)
+    return reportBlowUp("dam-break", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::printf("dam-break: %llu steps, %.1f s wall, %.3g particle-updates/s, max density error %.2f %%, %s\n",
               static_cast<unsigned long long>(sim.stepCount()), report.wallSeconds,
               double(sim.fluidCount()) * double(sim.stepCount()) / report.wallSeconds,

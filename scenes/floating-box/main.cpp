@@ -138,12 +138,8 @@ int main(int argc, char** argv) {
   validation["worst_draft_error"] = worst;
   validation["coupling_seconds"] = scene->coupling->couplingSeconds();
   runner->writeSummary({{"validation", validation}}, report);
-  if (report.failure) {
-    std::fprintf(stderr, "floating-box: blow-up at step %llu (t = %.5g s): %s: %s\n",
-                 static_cast<unsigned long long>(sim.stepCount()), sim.time(), report.failure->check.c_str(),
-                 report.failure->message.c_str());
-    return kExitBlowUp;
-  }
+  if (report.failure)
+    return reportBlowUp("floating-box", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::printf("floating-box: %llu steps, %.1f s wall (coupling %.2f s), %.3g particle-updates/s; draft%s vs "
               "Archimedes %.4f m\n",
               static_cast<unsigned long long>(sim.stepCount()), report.wallSeconds, scene->coupling->couplingSeconds(),

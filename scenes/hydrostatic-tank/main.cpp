@@ -93,12 +93,8 @@ int main(int argc, char** argv) {
       {"density_error_bound", bound},
       {"final_kinetic_energy", last.kineticEnergy}};
   runner->writeSummary({{"validation", validation}, {"water_depth", tank->waterDepth}}, report);
-  if (report.failure) {
-    std::fprintf(stderr, "hydrostatic-tank: blow-up at step %llu (t = %.5g s): %s: %s\n",
-                 static_cast<unsigned long long>(sim.stepCount()), sim.time(), report.failure->check.c_str(),
-                 report.failure->message.c_str());
-    return kExitBlowUp;
-  }
+  if (report.failure)
+    return reportBlowUp("hydrostatic-tank", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::printf("bottom pressure (floor load, mean of last %.2f s): %.2f Pa vs rho0*g*depth %.2f Pa: error %+.2f %%\n",
               window, run.mean.floorPressure, expected, 100 * (run.mean.floorPressure / expected - 1));
   std::printf("fluid pressure extrapolated to the floor: %.2f Pa (error %+.2f %%), gradient %.1f Pa/m vs %.1f Pa/m\n",
