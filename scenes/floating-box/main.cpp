@@ -1,7 +1,7 @@
 // floating-box: a box lighter than water dropped onto still water settles at
 // the Archimedes draft d = (rho_body / rho0) * height and floats upright;
 // two-way coupling with Bullet. Reference: Archimedes' principle.
-// Runtime with the defaults (dx 0.025 m, ~31,000 particles, 3 s): a few minutes on 2 cores.
+// Runtime with the defaults (dx 0.03 m, ~18,000 particles, 2.5 s): ~3 minutes on 2 cores.
 
 #include <cmath>
 #include <cstdio>
@@ -18,10 +18,10 @@ using namespace sph::scenes;
 
 int main(int argc, char** argv) {
   FloatingBoxDef def;
-  def.particleSpacing = Real(0.025);
+  def.particleSpacing = Real(0.03);
   CommonOptions options;
   options.particleSpacing = def.particleSpacing;
-  options.endTime = 3;
+  options.endTime = 2.5;
   options.fps = 25;
   std::vector<double> tank{def.tank.x(), def.tank.y(), def.tank.z()};
   std::vector<double> boxSize{def.boxSize.x(), def.boxSize.y(), def.boxSize.z()};
