@@ -159,21 +159,33 @@ void Simulation::computePressure() {
 namespace {
 
 /// Pair and boundary coefficients of the two pressure-force forms:
-///   a_i^p = -sum_j pair(i, j) grad W_ij - wall(i) sum_b psi_b grad W_ib
-/// The boundary particle is a mirror of i: mass rho0 psi_b, pressure p_i,
-/// except that a wall only pushes: the classic EOS's negative pressures would
-/// pull fluid into the single boundary layer and through it (measured: the
-/// classic dam break leaked through the floor at t = 0.12 s).
+///   a_i^p = -sum_j pair(i, j) grad W_ij - sum_b wall(i, p_b) psi_b grad W_ib
+/// The boundary particle is a mirror of i (mass rho0 psi_b, density rho_i)
+/// whose pressure is extrapolated hydrostatically from i,
+///   p_b = max(0, p_i + rho_i g . (x_b - x_i))
+/// (the gravity term of Adami et al. 2012, J. Comput. Phys. 231, 7057-7075,
+/// eq. 27, on Akinci's pressure mirroring): with p_b = p_i a wall facing
+/// down ("ceiling", the bottom of a submerged body) pushes as hard as the
+/// fluid below it and shifts the pressure by rho g dx, a first-order error
+/// (measured: a submerged box 6 dx tall felt 1.12 rho0 g V). Walls only push:
+/// negative pressures of the classic EOS would pull fluid into the single
+/// boundary layer and through it (the classic dam break leaked at t = 0.12 s).
 struct MonaghanPressure {
   Real mass, restDensity;
   Real pair(Real pi, Real rhoi, Real pj, Real rhoj) const { return mass * (pi / (rhoi * rhoi) + pj / (rhoj * rhoj)); }
-  Real wall(Real pi, Real rhoi) const { return Real(2) * restDensity * std::max(pi, Real(0)) / (rhoi * rhoi); }
+  Real wall(Real pi, Real rhoi, Real pb) const { return restDensity * (std::max(pi, Real(0)) + pb) / (rhoi * rhoi); }
 };
 struct MullerPressure {
   Real mass, restDensity;
   Real pair(Real pi, Real rhoi, Real pj, Real rhoj) const { return mass * Real(0.5) * (pi + pj) / (rhoj * rhoi); }
-  Real wall(Real pi, Real rhoi) const { return std::max(pi, Real(0)) / rhoi; }
+  Real wall(Real pi, Real rhoi, Real pb) const { return Real(0.5) * (std::max(pi, Real(0)) + pb) / rhoi; }
 };
+
+/// Hydrostatic extrapolation of the fluid pressure p_i at x_i to a boundary
+/// particle at x_b (see above).
+inline Real mirroredPressure(Real pi, Real rhoi, const Vec3& gravity, const Vec3& xi, const Vec3& xb) {
+  return std::max(Real(0), pi + rhoi * gravity.dot(xb - xi));
+}
 
 template <class Body>
 void withPressureForm(const FluidParameters& parameters, Real mass, Body&& body) {
@@ -215,7 +227,7 @@ void Simulation::computeAccelerations() {
         pressureSum += pressure.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
         if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / rho[j]) * (v[j] - vi);
       }
-      Vec3 wallGradientSum = Vec3::Zero();  // sum_b psi_b grad W_ib
+      Vec3 wallPressureSum = Vec3::Zero();  // sum_b wall(i, p_b) psi_b grad W_ib
       Vec3 wallFriction = Vec3::Zero();     // sum_b psi_b (v_b - v_i) lap W_ib
       Vec3 repulsionSum = Vec3::Zero();     // sum_b (1 - r/dx)^2 / r x_ib
       for (const BoundaryView& view : views) {
@@ -223,7 +235,8 @@ void Simulation::computeAccelerations() {
         for (const std::uint32_t b : view.neighbors->of(i)) {
           const Vec3 rib = xi - view.x[b];
           const Real r = rib.norm();
-          wallGradientSum += view.psi[b] * gradW.gradient(rib, r);
+          const Real pb = mirroredPressure(pi, rhoi, g, xi, view.x[b]);
+          wallPressureSum += (pressure.wall(pi, rhoi, pb) * view.psi[b]) * gradW.gradient(rib, r);
           if constexpr (kViscous) {
             const Vec3 relative = view.v ? Vec3(view.v[b] - vi) : Vec3(-vi);
             wallFriction += (view.psi[b] * viscW.laplacian(r)) * relative;
@@ -231,7 +244,7 @@ void Simulation::computeAccelerations() {
           repulsionSum += repulsion.weight(r) * rib;
         }
       }
-      Vec3 ai = g - pressureSum - pressure.wall(pi, rhoi) * wallGradientSum + repulsion.strength * repulsionSum;
+      Vec3 ai = g - pressureSum - wallPressureSum + repulsion.strength * repulsionSum;
       if constexpr (kViscous) ai += nu * m * viscositySum + nuWall * wallFriction;  // eq. (14)
       a[i] = ai;
     });
@@ -269,6 +282,7 @@ void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, Ne
   const Real m = m_mass;
   const Real nuWall = m_parameters.effectiveWallViscosity();
   const WallRepulsion repulsion = wallRepulsion();
+  const Vec3 g = m_parameters.gravity;
   out.resize(count);
   std::visit(
       [&](const auto& kernels) {
@@ -279,7 +293,8 @@ void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, Ne
               const Vec3 rib = x[i] - view.x[b];
               const Real r = rib.norm();
               // Reaction -m a_i(b) of the pressure, friction and repulsion terms above.
-              force += (m * pressure.wall(p[i], rho[i]) * view.psi[b]) * kernels.gradient.gradient(rib, r);
+              const Real pb = mirroredPressure(p[i], rho[i], g, x[i], view.x[b]);
+              force += (m * pressure.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
               if (nuWall > 0) {
                 const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
                 force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;

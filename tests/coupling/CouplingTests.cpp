@@ -1,5 +1,5 @@
-// Coupling: bodies move their boundary particles rigidly, and a light box
-// floats at its Archimedes draft, upright.
+// Coupling: bodies move their boundary particles rigidly, the fluid holds a
+// submerged body with Archimedes' force, and a light box floats at its draft.
 
 #include <gtest/gtest.h>
 
@@ -64,6 +64,40 @@ FloatingBoxDef coarseTank() {
   def.particleSpacing = Real(0.04);
   def.threads = 2;
   return def;
+}
+
+TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
+  // Given a box held fixed in the middle of still water, dx = 0.02 m
+  FloatingBoxDef def = coarseTank();
+  def.particleSpacing = Real(0.02);
+  def.tank = Vec3(0.6, 0.6, 0.5);
+  def.waterDepth = Real(0.4);
+  def.boxSize = Vec3(0.3, 0.3, 0.12);
+  def.boxZ = Real(0.2);
+  def.fixedBoxes = true;
+  def.artificialViscosity = 1;  // still water: settle fast
+  auto scene = buildFloatingBox(def);
+  // When the water settles for 1 s, then averaging the next 0.5 s
+  Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
+  int samples = 0;
+  while (scene->simulation->time() < 1.5) {
+    const auto failure = scene->coupling->step();
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+    if (scene->simulation->time() > 1.0) {
+      force += scene->simulation->bodies().force(0).cast<double>();
+      torque += scene->simulation->bodies().torque(0).cast<double>();
+      ++samples;
+    }
+  }
+  force /= samples;
+  torque /= samples;
+  // Then the fluid pushes it up with rho0 g V, within 3 % (1.12 rho0 g V
+  // without the hydrostatic term of the mirrored wall pressure)
+  const double buoyancy = 1000.0 * 9.81 * 0.3 * 0.3 * 0.12;
+  EXPECT_NEAR(force.z(), buoyancy, 0.03 * buoyancy);
+  EXPECT_LT(std::hypot(force.x(), force.y()), 0.03 * buoyancy);
+  // and no torque: below 1 % of buoyancy times the box's half width
+  EXPECT_LT(torque.norm(), 0.01 * buoyancy * 0.15);
 }
 
 TEST(FloatingBox, SettlesAtTheArchimedesDraftAndStaysUpright) {

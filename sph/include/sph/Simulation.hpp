@@ -21,7 +21,8 @@
 ///                     + nu_wall sum_b psi_b (0 - v_i) lap W_ib (Mueller eq. 14)
 ///   repulsion  a_i^r = sum_b c^2 (1 - r/dx)^2 / (r dx) x_ib,  r = |x_ib| < dx
 /// The boundary terms treat b as a fluid particle of mass rho0 psi_b with the
-/// mirrored pressure p_b = p_i (Akinci et al. 2012). The pressure term alone
+/// mirrored pressure p_i (Akinci et al. 2012), extrapolated hydrostatically to
+/// x_b (Adami et al. 2012; see Simulation.cpp). The pressure term alone
 /// lets a particle whose density is below rho0 (p = 0 with Tait) drift into
 /// the wall layer, where the layer's own gradient is tangential, and through
 /// it (measured: the dam break leaked at alpha <= 0.05). The repulsion, a
