@@ -47,7 +47,7 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   const Real margin = fluid.supportRadius();
   // Open tank: above it a splash flies freely, as high as c0 can carry it.
   guard.domain = Aabb{inner.lower - Vec3::Constant(margin), inner.upper + Vec3(margin, margin, c0 * c0 / Real(2 * kGravity))};
-  guard.spillHeight = inner.upper.z();
+  guard.spillHeight = inner.upper.z() - margin;  // the rim row of wall particles holds no splash
   guard.maxSpeed = c0;
   return DamBreak{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), inner, a, height};
 }

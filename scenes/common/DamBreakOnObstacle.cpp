@@ -156,7 +156,7 @@ DamBreakOnObstacle buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def) {
   // The tank is open: above it a splash flies freely, as high as a particle
   // below the runaway speed c0 can go; spray that leaves over the walls spills.
   guard.domain = Aabb{tank.lower - Vec3::Constant(margin), tank.upper + Vec3(margin, margin, c0 * c0 / Real(2 * 9.81))};
-  guard.spillHeight = tank.upper.z();
+  guard.spillHeight = tank.upper.z() - margin;  // the rim row of wall particles holds no splash
   guard.maxSpeed = c0;
   return DamBreakOnObstacle{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), tank,
                             obstacle, def.probes.empty() ? spheric2Probes() : def.probes};

@@ -63,7 +63,7 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   const Real margin = fluid.supportRadius();
   guard.domain = Aabb{scene->tankInner.lower - Vec3::Constant(margin),
                       scene->tankInner.upper + Vec3(margin, margin, c0 * c0 / Real(2 * 9.81))};
-  guard.spillHeight = def.tank.z();
+  guard.spillHeight = def.tank.z() - margin;  // the rim row of wall particles holds no splash
   guard.maxSpeed = c0;
   scene->simulation.emplace(fluid, water, std::move(walls), guard, Executor(def.threads),
                             coupling::sampleBodies(*scene->world, dx));

@@ -20,7 +20,9 @@ struct GuardSettings {
   Aabb domain;                       ///< particles must stay inside [m]
   /// Open tanks: a particle outside the domain above this height [m] went
   /// over the walls (spray); it is removed and counted as spilled, not
-  /// treated as a blow-up. +inf: every exit is a blow-up.
+  /// treated as a blow-up. Scenes set it one support radius below the rim:
+  /// the wall's last particle row, dx/2 below the rim, cannot hold a splash
+  /// passing over it. +inf: every exit is a blow-up.
   Real spillHeight = std::numeric_limits<Real>::infinity();
   Real maxSpeed = 100;               ///< runaway speed [m/s]
   Real maxDensityRatio = Real(1.5);  ///< rho / rho0 above this is a blow-up
