@@ -4,7 +4,9 @@
 
 namespace sph {
 
-FluidSampler::FluidSampler(const Simulation& simulation) : m_simulation(simulation) {
+FluidSampler::FluidSampler(const Simulation& simulation)
+    : m_simulation(simulation),
+      m_kernels(makeKernelSet(simulation.parameters().kernel, simulation.parameters().supportRadius())) {
   m_grid.build(simulation.positions(), gridCellSizeFor(simulation.parameters().supportRadius()));
 }
 
@@ -12,7 +14,6 @@ double FluidSampler::density(const Vec3& x) const {
   const auto positions = m_simulation.positions();
   const Real radius2 = m_simulation.parameters().supportRadius() * m_simulation.parameters().supportRadius();
   double sum = 0;
-  const auto kernels = makeKernelSet(m_simulation.parameters().kernel, m_simulation.parameters().supportRadius());
   std::visit(
       [&](const auto& k) {
         m_grid.forEachCandidate(x, [&](std::uint32_t j) {
@@ -20,7 +21,7 @@ double FluidSampler::density(const Vec3& x) const {
           if (r2 < radius2) sum += k.density.value(std::sqrt(r2));
         });
       },
-      kernels);
+      m_kernels);
   return sum * m_simulation.particleMass();
 }
 
@@ -30,7 +31,6 @@ std::optional<double> FluidSampler::pressure(const Vec3& x) const {
   const auto p = m_simulation.pressures();
   const Real radius2 = m_simulation.parameters().supportRadius() * m_simulation.parameters().supportRadius();
   double weighted = 0, weights = 0;
-  const auto kernels = makeKernelSet(m_simulation.parameters().kernel, m_simulation.parameters().supportRadius());
   std::visit(
       [&](const auto& k) {
         m_grid.forEachCandidate(x, [&](std::uint32_t j) {
@@ -41,7 +41,7 @@ std::optional<double> FluidSampler::pressure(const Vec3& x) const {
           weights += w;
         });
       },
-      kernels);
+      m_kernels);
   if (weights <= 0) return std::nullopt;
   return weighted / weights;
 }

@@ -32,6 +32,7 @@ class FluidSampler {
 
  private:
   const Simulation& m_simulation;
+  AnyKernelSet m_kernels;
   UniformGrid m_grid;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 /// Conversions between the fluid's Eigen types and Bullet's (btScalar is float
-/// in Debian's libbullet-dev; never define BT_USE_DOUBLE_PRECISION).
+/// in Debian's libbullet-dev: never switch Bullet to double precision).
 
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btVector3.h>
