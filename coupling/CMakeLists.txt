@@ -4,6 +4,7 @@ add_library(coupling
   src/BulletConversions.cpp
   src/FluidBodyCoupling.cpp
   src/RigidBodyWorld.cpp
+  src/ShapeMesh.cpp
 )
 target_include_directories(coupling PUBLIC include)
 target_link_libraries(coupling PUBLIC sph PkgConfig::BULLET)

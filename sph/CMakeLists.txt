@@ -11,6 +11,7 @@ add_library(sph
   src/BlowUpGuard.cpp
   src/FluidDiagnostics.cpp
   src/FluidSampler.cpp
+  src/TriangleMesh.cpp
 )
 target_include_directories(sph PUBLIC include PRIVATE src)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

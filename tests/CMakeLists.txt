@@ -22,6 +22,7 @@ sph_test_suite(unit_tests unit
   unit/EquationOfStateTests.cpp
   unit/BoundaryTests.cpp
   unit/OutputTests.cpp
+  unit/ConvexHullTests.cpp
 )
 target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid

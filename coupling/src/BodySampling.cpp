@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "sph/BoxSampling.hpp"
 
@@ -51,6 +52,84 @@ std::vector<Vec3> cylinderSurface(Real radius, Real height, Real dx) {
   return points;
 }
 
+/// Points on every face of the hull on a lattice of spacing <= dx, moved onto
+/// the hull shrunk by dx/2 (every face plane moved inwards by dx/2; edges and
+/// corners by alternating projections onto the violated planes); points
+/// closer than 0.4 dx to one already taken are dropped.
+std::vector<Vec3> hullSurface(const ConvexHullShape& hull, Real dx) {
+  std::vector<Vec3> candidates;
+  const TriangleMesh& mesh = *hull.mesh;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    const Vec3 normal = (b - a).cross(c - a);
+    if (normal.norm() <= Real(0)) continue;
+    const Vec3 inset = -Real(0.5) * dx * normal.normalized();
+    // a + s (b - a) + t (c - a), s + t <= 1, spacing <= dx along both edges
+    // (for the right triangles of a box face: its dx grid).
+    const int nb = std::max(1, static_cast<int>(std::ceil((b - a).norm() / dx)));
+    const int nc = std::max(1, static_cast<int>(std::ceil((c - a).norm() / dx)));
+    const int nbc = std::max(1, static_cast<int>(std::ceil((c - b).norm() / dx)));
+    for (int i = 0; i <= nb; ++i)
+      for (int j = 0; j <= nc; ++j) {
+        const Real sb = Real(i) / Real(nb), tc = Real(j) / Real(nc);
+        if (sb + tc <= Real(1) + Real(1e-6)) candidates.push_back(a + sb * (b - a) + tc * (c - a) + inset);
+      }
+    for (int k = 0; k <= nbc; ++k)  // the edge b-c itself, which the grid may miss
+      candidates.push_back(b + (Real(k) / Real(nbc)) * (c - b) + inset);
+  }
+  const Real depth = Real(0.5) * dx;
+  for (Vec3& x : candidates)
+    for (int pass = 0; pass < 16; ++pass) {
+      bool moved = false;
+      for (const auto& plane : hull.planes) {
+        const Real excess = plane.head<3>().dot(x) - (plane.w() - depth);
+        if (excess > Real(1e-6) * dx) {
+          x -= excess * plane.head<3>();
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
+  // Corners first, then edges, then faces: the thinning below keeps the
+  // points on the most planes, so that the shrunk hull's corners and edges
+  // are sampled exactly.
+  std::vector<std::pair<int, std::size_t>> order;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    int planes = 0;
+    for (const auto& plane : hull.planes)
+      planes += std::abs(plane.head<3>().dot(candidates[k]) - (plane.w() - depth)) < Real(1e-3) * dx ? 1 : 0;
+    order.emplace_back(-planes, k);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vec3> sorted;
+  sorted.reserve(candidates.size());
+  for (const auto& [planes, k] : order) sorted.push_back(candidates[k]);
+  candidates.swap(sorted);
+  // Thin out with a hash grid of cell 0.4 dx (a radius of dx/2 leaves holes
+  // of up to 1.05 dx next to the greedy choice).
+  const Real cell = Real(0.5) * dx;
+  auto key = [&](const Vec3& x, int dx0, int dy0, int dz0) {
+    const long long i = std::llround(std::floor(x.x() / cell)) + dx0, j = std::llround(std::floor(x.y() / cell)) + dy0,
+                    k = std::llround(std::floor(x.z() / cell)) + dz0;
+    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
+  };
+  std::unordered_multimap<long long, std::size_t> taken;
+  std::vector<Vec3> points;
+  for (const Vec3& x : candidates) {
+    bool near = false;
+    for (int di = -1; di <= 1 && !near; ++di)
+      for (int dj = -1; dj <= 1 && !near; ++dj)
+        for (int dk = -1; dk <= 1 && !near; ++dk) {
+          const auto range = taken.equal_range(key(x, di, dj, dk));
+          for (auto it = range.first; it != range.second && !near; ++it) near = (points[it->second] - x).norm() < cell;
+        }
+    if (near) continue;
+    taken.emplace(key(x, 0, 0, 0), points.size());
+    points.push_back(x);
+  }
+  return points;
+}
+
 }  // namespace
 
 std::vector<Vec3> sampleBodySurface(const Shape& shape, Real dx) {
@@ -60,6 +139,7 @@ std::vector<Vec3> sampleBodySurface(const Shape& shape, Real dx) {
         if constexpr (std::is_same_v<S, BoxShape>) return sampleBoxSurface(Aabb{-Real(0.5) * s.size, Real(0.5) * s.size}, dx);
         if constexpr (std::is_same_v<S, SphereShape>) return sphereSurface(s.radius, dx);
         if constexpr (std::is_same_v<S, CylinderShape>) return cylinderSurface(s.radius, s.height, dx);
+        if constexpr (std::is_same_v<S, ConvexHullShape>) return hullSurface(s, dx);
       },
       shape);
 }

@@ -1,7 +1,12 @@
 #include "sph/coupling/RigidBodyWorld.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "sph/coupling/BulletConversions.hpp"
 
@@ -14,6 +19,7 @@ double shapeVolume(const Shape& shape) {
         if constexpr (std::is_same_v<S, BoxShape>) return double(s.size.x()) * s.size.y() * s.size.z();
         if constexpr (std::is_same_v<S, SphereShape>) return 4.0 / 3.0 * M_PI * std::pow(double(s.radius), 3);
         if constexpr (std::is_same_v<S, CylinderShape>) return M_PI * double(s.radius) * s.radius * s.height;
+        if constexpr (std::is_same_v<S, ConvexHullShape>) return s.volume;
       },
       shape);
 }
@@ -28,8 +34,56 @@ bool shapeContains(const Shape& shape, const Vec3& local, Real margin) {
         if constexpr (std::is_same_v<S, CylinderShape>)
           return std::abs(local.z()) <= Real(0.5) * s.height + margin &&
                  local.head<2>().norm() <= s.radius + margin;
+        if constexpr (std::is_same_v<S, ConvexHullShape>)
+          return std::all_of(s.planes.begin(), s.planes.end(),
+                             [&](const auto& plane) { return plane.template head<3>().dot(local) <= plane.w() + margin; });
       },
       shape);
+}
+
+ConvexHull makeConvexHull(const TriangleMesh& mesh) {
+  // Closed: every directed edge appears once, and its reverse once.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] >= mesh.vertices.size()) throw std::invalid_argument("convex hull: a triangle names a missing vertex");
+      ++edges[{t[k], t[(k + 1) % 3]}];
+    }
+  }
+  for (const auto& [edge, count] : edges)
+    if (count != 1 || !edges.contains({edge.second, edge.first}))
+      throw std::invalid_argument("convex hull: the mesh is not closed and consistently wound");
+  const MeshMassProperties mass = massProperties(mesh);
+  if (!(mass.volume > 0)) throw std::invalid_argument("convex hull: the mesh is inside out or flat (volume <= 0)");
+
+  // Principal frame: x_mesh = centroid + R x_body, R from the inertia's eigenvectors.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(mass.inertia);
+  Eigen::Matrix3d axes = eigen.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  ConvexHull hull;
+  hull.centroid = mass.centroid.cast<Real>();
+  hull.rotation = Eigen::Quaternion<Real>(axes.cast<Real>()).normalized();
+  auto local = std::make_shared<TriangleMesh>();
+  local->triangles = mesh.triangles;
+  double size = 0;
+  for (const Vec3& v : mesh.vertices) {
+    local->vertices.push_back((axes.transpose() * (v.cast<double>() - mass.centroid)).cast<Real>());
+    size = std::max(size, local->vertices.back().cast<double>().norm());
+  }
+  hull.shape.volume = mass.volume;
+  hull.shape.principalInertia = eigen.eigenvalues();
+  for (const auto& t : local->triangles) {
+    const Vec3d a = local->vertices[t[0]].cast<double>();
+    const Vec3d normal = (local->vertices[t[1]].cast<double>() - a).cross(local->vertices[t[2]].cast<double>() - a);
+    if (normal.norm() <= 1e-12 * size * size) continue;  // degenerate sliver: no plane
+    const Vec3d n = normal.normalized();
+    const double d = n.dot(a);
+    for (const Vec3& v : local->vertices)
+      if (n.dot(v.cast<double>()) > d + 1e-5 * size) throw std::invalid_argument("convex hull: the mesh is not convex");
+    hull.shape.planes.emplace_back(Real(n.x()), Real(n.y()), Real(n.z()), Real(d));
+  }
+  hull.shape.mesh = std::move(local);
+  return hull;
 }
 
 namespace {
@@ -41,6 +95,15 @@ std::unique_ptr<btCollisionShape> makeShape(const Shape& shape) {
         if constexpr (std::is_same_v<S, SphereShape>) return std::make_unique<btSphereShape>(btScalar(s.radius));
         if constexpr (std::is_same_v<S, CylinderShape>)
           return std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, Real(0.5) * s.height));
+        if constexpr (std::is_same_v<S, ConvexHullShape>) {
+          auto hull = std::make_unique<btConvexHullShape>();
+          for (const Vec3& v : s.mesh->vertices) hull->addPoint(toBullet(v), false);
+          hull->recalcLocalAabb();
+          // Unlike btBoxShape's, a hull's margin lies outside its surface: keep
+          // it small, so that contact is where the fluid sees the surface.
+          hull->setMargin(btScalar(0.001));
+          return hull;
+        }
       },
       shape);
 }
@@ -67,7 +130,12 @@ std::size_t RigidBodyWorld::addBody(const RigidBodyDef& def) {
   const btScalar mass = def.dynamic ? btScalar(def.mass > 0 ? double(def.mass) : def.density * shapeVolume(def.shape))
                                     : btScalar(0);
   btVector3 inertia(0, 0, 0);
-  if (mass > 0) shape->calculateLocalInertia(mass, inertia);
+  if (mass > 0) {
+    if (const auto* hull = std::get_if<ConvexHullShape>(&def.shape))  // exact, principal axes
+      inertia = toBullet((double(mass) / hull->volume * hull->principalInertia).cast<Real>());
+    else
+      shape->calculateLocalInertia(mass, inertia);
+  }
   btTransform start;
   start.setOrigin(toBullet(def.position));
   start.setRotation(toBullet(def.orientation));

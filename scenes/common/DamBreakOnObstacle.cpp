@@ -105,7 +105,7 @@ std::vector<ProbePoint> readProbeFile(const std::filesystem::path& path) {
   return probes;
 }
 
-DamBreakOnObstacle buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def) {
+std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def) {
   const Real dx = def.particleSpacing;
   require(dx > 0, "--dx must be positive");
   require((def.tank.array() > 0).all(), "--tank sizes must be positive");
@@ -146,10 +146,31 @@ DamBreakOnObstacle buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def) {
     std::erase_if(water, [&](const Vec3& x) { return keepOut.contains(x); });
   }
   require(!water.empty(), "the column holds no particle at this --dx");
+  require(!def.dynamicObstacle || (def.obstacleDensity > 0 && def.obstacleDensity <= 20000),
+          "--obstacle-density must lie in (0, 20000] kg/m^3");
+  require(!def.dynamicObstacle || hasObstacle, "--obstacle dynamic needs an obstacle (--obstacle-size > 0)");
+
+  auto scene = std::make_unique<DamBreakOnObstacle>();
+  scene->tankInner = tank;
+  scene->obstacle = obstacle;
+  scene->hasObstacle = hasObstacle;
+  scene->probes = def.probes.empty() ? spheric2Probes() : def.probes;
 
   StaticBoundary boundary;
   boundary.addObject(sampleTankWalls(tank, dx));
-  if (hasObstacle) boundary.addObject(sampleBoxSurface(obstacle, dx));
+  DynamicBoundary bodies;
+  if (hasObstacle && def.dynamicObstacle) {
+    scene->world = std::make_unique<coupling::RigidBodyWorld>(fluid.gravity);
+    scene->world->addTankWalls(tank, Real(0.1));
+    coupling::RigidBodyDef body;
+    body.shape = coupling::BoxShape{def.obstacleSize};
+    body.density = def.obstacleDensity;
+    body.position = Real(0.5) * (obstacle.lower + obstacle.upper);
+    scene->world->addBody(body);
+    bodies = coupling::sampleBodies(*scene->world, dx);
+  } else if (hasObstacle) {
+    boundary.addObject(sampleBoxSurface(obstacle, dx));
+  }
 
   GuardSettings guard;
   const Real margin = fluid.supportRadius();
@@ -158,8 +179,29 @@ DamBreakOnObstacle buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def) {
   guard.domain = Aabb{tank.lower - Vec3::Constant(margin), tank.upper + Vec3(margin, margin, c0 * c0 / Real(2 * 9.81))};
   guard.spillHeight = tank.upper.z() - margin;  // the rim row of wall particles holds no splash
   guard.maxSpeed = c0;
-  return DamBreakOnObstacle{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), tank,
-                            obstacle, def.probes.empty() ? spheric2Probes() : def.probes};
+  scene->simulation.emplace(fluid, water, std::move(boundary), guard, Executor(def.threads), std::move(bodies));
+  if (scene->world) scene->coupling = std::make_unique<coupling::FluidBodyCoupling>(*scene->world, *scene->simulation);
+  return scene;
+}
+
+std::optional<GuardViolation> DamBreakOnObstacle::step() { return coupling ? coupling->step() : simulation->step(); }
+
+BodySnapshot DamBreakOnObstacle::obstacleState() const {
+  if (world) return snapshotsOf(*world, simulation->bodies()).front();
+  BodySnapshot state;
+  state.position = Real(0.5) * (obstacle.lower + obstacle.upper);
+  const auto forces = simulation->boundaryForces();
+  const auto objects = simulation->boundary().objects();
+  const auto positions = simulation->boundary().positions();
+  Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
+  for (std::size_t b = 0; b < forces.size(); ++b) {  // in particle order: thread-count independent
+    if (objects[b] != 1) continue;
+    force += forces[b].cast<double>();
+    torque += (positions[b] - state.position).cast<double>().cross(forces[b].cast<double>());
+  }
+  state.force = force.cast<Real>();
+  state.torque = torque.cast<Real>();
+  return state;
 }
 
 ProbeSet obstacleProbes(const DamBreakOnObstacle& scene, double interval) {

@@ -8,15 +8,24 @@
 /// measurements.
 ///
 /// Frame: x along the tank from the end wall on the obstacle side (x = 0),
-/// y across, z up from the floor. The obstacle is a static boundary here.
+/// y across, z up from the floor.
+///
+/// The obstacle is either static (the benchmark: boundary particles that are
+/// never re-binned, no Bullet world; the fluid's load on it is still
+/// reported) or a dynamic Bullet body standing on the floor, which the flood
+/// pushes and may tip; tank walls are then static Bullet bodies for contact.
+/// The pressure sensors stay where the benchmark puts them, in space.
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "BodyOutput.hpp"
 #include "SceneRunner.hpp"
 #include "sph/Simulation.hpp"
+#include "sph/coupling/FluidBodyCoupling.hpp"
 
 namespace sph::scenes {
 
@@ -34,6 +43,8 @@ struct DamBreakOnObstacleDef {
   Vec3 obstacleSize = Vec3(0.161, 0.403, 0.161);   ///< [m]
   Vec3 obstacleCentre = Vec3(0.744, 0.4965, 0);    ///< x, y of the centre; it stands on the floor
   Real wetBed = 0;                                 ///< water layer on the rest of the floor [m]
+  bool dynamicObstacle = false;                    ///< a Bullet body instead of a static boundary
+  Real obstacleDensity = 800;                      ///< [kg/m^3], dynamic obstacle only
   EosChoice eos = EosChoice::Tait;
   Real soundSpeedFactor = 10;                      ///< c0 = factor sqrt(2 g column height)
   Real artificialViscosity = Real(0.1);            ///< nu = alpha h c0 / 10
@@ -54,14 +65,26 @@ std::vector<ProbePoint> spheric2Probes();
 std::vector<ProbePoint> readProbeFile(const std::filesystem::path& path);
 
 struct DamBreakOnObstacle {
-  Simulation simulation;
+  std::optional<Simulation> simulation;
   Aabb tankInner;
-  Aabb obstacle;
+  Aabb obstacle;  ///< where it starts
+  bool hasObstacle = false;
   std::vector<ProbePoint> probes;
+  /// Dynamic obstacle only: the Bullet world (body 0) and the exchange.
+  std::unique_ptr<coupling::RigidBodyWorld> world;
+  std::unique_ptr<coupling::FluidBodyCoupling> coupling;
+
+  /// One step of the fluid, and of the body if there is one.
+  std::optional<GuardViolation> step();
+  /// The obstacle's state and the fluid's force and torque on it (static:
+  /// from Simulation::boundaryForces(), so they must have been recorded in
+  /// the last step).
+  BodySnapshot obstacleState() const;
 };
 
-/// Throws std::invalid_argument naming the bad flag.
-DamBreakOnObstacle buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def);
+/// Throws std::invalid_argument naming the bad flag. The result must not be
+/// moved after construction (the coupling refers to its members).
+std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObstacleDef& def);
 
 ProbeSet obstacleProbes(const DamBreakOnObstacle& scene, double interval);
 

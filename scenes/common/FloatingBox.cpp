@@ -38,6 +38,10 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
   fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
   fluid.wallViscosity = 0;
+  require(def.timeStepScale > 0 && def.timeStepScale * fluid.timeStep.cfl <= 1 && def.timeStepScale * fluid.timeStep.force <= 1,
+          "time-step scale must lie in (0, " + std::to_string(1 / fluid.timeStep.cfl) + "]");
+  fluid.timeStep.cfl *= def.timeStepScale;
+  fluid.timeStep.force *= def.timeStepScale;
 
   scene->world = std::make_unique<coupling::RigidBodyWorld>(fluid.gravity);
   scene->world->addTankWalls(scene->tankInner, Real(0.1));

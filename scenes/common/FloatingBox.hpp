@@ -24,6 +24,7 @@ struct FloatingBoxDef {
   EosChoice eos = EosChoice::Tait;
   Real soundSpeedFactor = 10;               ///< c0 = factor sqrt(2 g depth)
   Real artificialViscosity = Real(0.5);     ///< nu = alpha h c0 / 10; damps the heave
+  Real timeStepScale = 1;                   ///< scales the CFL and force time-step factors
   bool fixedBoxes = false;                  ///< hold the boxes in place (load measurement)
   int threads = 0;
 };

@@ -105,6 +105,9 @@ SceneReport SceneRunner::run() {
     sampleProbes();
     nextProbe += m_probes.interval;
   }
+  const bool bodyForces = m_hooks.onBodySample && m_hooks.bodiesNeedBoundaryForces;
+  const double bodyInterval = m_hooks.bodyInterval > 0 ? m_hooks.bodyInterval : frameInterval;
+  double nextBody = 0;
   const bool limited = m_options.maxSteps > 0;
   while (sim.time() < m_options.endTime && (!limited || sim.stepCount() < m_options.maxSteps)) {
     if (sim.time() >= nextFrame) {  // frames show the state at the start of a step
@@ -115,9 +118,11 @@ SceneReport SceneRunner::run() {
       progress(false);
       nextProgress = wall() + (interactive ? 0.5 : 30.0);
     }
-    // Boundary forces are recorded from about one step before a probe is due.
-    if (m_probes.needsBoundaryForces)
-      sim.setRecordBoundaryForces(sim.time() + 1.5 * sim.lastTimeStep() >= std::min(nextProbe, m_options.endTime));
+    // Boundary forces are recorded from about one step before a probe or a
+    // body row is due.
+    auto dueSoon = [&](double next) { return sim.time() + 1.5 * sim.lastTimeStep() >= std::min(next, m_options.endTime); };
+    if (m_probes.needsBoundaryForces || bodyForces)
+      sim.setRecordBoundaryForces((m_probes.needsBoundaryForces && dueSoon(nextProbe)) || (bodyForces && dueSoon(nextBody)));
     if (auto failure = m_hooks.step ? m_hooks.step() : sim.step()) {
       report.failure = failure;
       break;
@@ -131,6 +136,13 @@ SceneReport SceneRunner::run() {
       while (nextProbe <= sim.time()) nextProbe += m_probes.interval;
     } else if (due && last) {
       sampleDensityError();
+    }
+    if (m_hooks.onBodySample && (sim.time() >= nextBody || last) &&
+        (!bodyForces || sim.boundaryForcesStep() == sim.stepCount())) {
+      const auto begin = std::chrono::steady_clock::now();
+      m_hooks.onBodySample(sim.time());
+      while (nextBody <= sim.time()) nextBody += bodyInterval;
+      report.outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     }
   }
   if (!report.failure) writeFrame();  // the final state, unless the guard rejected it

@@ -71,8 +71,15 @@ struct SceneHooks {
   std::function<std::optional<GuardViolation>()> step;
   /// After each fluid frame: (frame index, time) -- e.g. body meshes.
   std::function<void(std::size_t, double)> onFrame;
-  /// After each probe sample: (time) -- e.g. a row of bodies.csv.
+  /// After each probe sample: (time).
   std::function<void(double)> onSample;
+  /// Every bodyInterval seconds (after the first step at or past each
+  /// multiple): (time) -- a row of bodies.csv. With bodiesNeedBoundaryForces
+  /// the runner has Simulation::boundaryForces() recorded in those steps
+  /// (loads on static obstacles), and only in those.
+  std::function<void(double)> onBodySample;
+  double bodyInterval = 0;
+  bool bodiesNeedBoundaryForces = false;
 };
 
 class SceneRunner {

@@ -8,6 +8,7 @@
 #include "DamBreakOnObstacle.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
+#include "sph/coupling/ShapeMesh.hpp"
 
 using namespace sph;
 using namespace sph::scenes;
@@ -27,9 +28,10 @@ int main(int argc, char** argv) {
   std::vector<double> obstacleSize{def.obstacleSize.x(), def.obstacleSize.y(), def.obstacleSize.z()};
   std::vector<double> obstacleCentre{def.obstacleCentre.x(), def.obstacleCentre.y()};
   double wetBed = 0, alpha = def.artificialViscosity;
-  std::string probeFile;
+  std::string probeFile, obstacleMode = "static";
+  double obstacleDensity = def.obstacleDensity, bodyRate = 0;
   CLI::App app("dam-break-on-obstacle: SPHERIC Test 2 (Kleefsman et al. 2005), a dam break on a box obstacle, "
-               "compared with the MARIN measurements. Solver: wcsph (default) or classic.",
+               "compared with the MARIN measurements; --obstacle dynamic makes the box a Bullet body. Solver: wcsph (default) or classic.",
                "dam-break-on-obstacle");
   addCommonOptions(app, options);
   app.add_option("--tank", tank, "tank inner size LX LY LZ [m]")->expected(3)->check(positive())->capture_default_str();
@@ -38,6 +40,14 @@ int main(int argc, char** argv) {
   app.add_option("--obstacle-center", obstacleCentre, "obstacle centre X Y [m]; it stands on the floor")->expected(2)->check(nonNegative())->capture_default_str();
   app.add_option("--wet-bed", wetBed, "water depth on the rest of the floor [m]")->check(nonNegative())->capture_default_str();
   app.add_option("--alpha", alpha, "artificial viscosity alpha: nu = alpha h c0 / 10")->check(nonNegative())->capture_default_str();
+  app.add_option("--obstacle", obstacleMode, "static (the benchmark) or dynamic (a Bullet body the flood can push and tip)")
+      ->check(CLI::IsMember({"static", "dynamic"}))
+      ->capture_default_str();
+  app.add_option("--obstacle-density", obstacleDensity, "dynamic obstacle's density [kg/m^3], (0, 20000]")
+      ->check(positive())
+      ->capture_default_str();
+  app.add_option("--body-rate", bodyRate, "rows of bodies.csv per simulated second (default: one per frame)")
+      ->check(positive());
   app.add_option("--probes", probeFile, "CSV name,kind,x,y,z (kind height|pressure) replacing H1-H4, P1-P8");
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
 
@@ -47,28 +57,48 @@ int main(int argc, char** argv) {
   def.obstacleSize = toVec3(obstacleSize);
   def.obstacleCentre = Vec3(Real(obstacleCentre[0]), Real(obstacleCentre[1]), 0);
   def.wetBed = Real(wetBed);
+  def.dynamicObstacle = obstacleMode == "dynamic";
+  def.obstacleDensity = Real(obstacleDensity);
   def.artificialViscosity = Real(alpha);
   def.eos = eosForSolver(options.solver);
   def.threads = options.threads;
-  std::optional<DamBreakOnObstacle> scene;
+  std::unique_ptr<DamBreakOnObstacle> scene;
   try {
     if (!probeFile.empty()) def.probes = readProbeFile(probeFile);
-    scene.emplace(buildDamBreakOnObstacle(def));
+    scene = buildDamBreakOnObstacle(def);
   } catch (const std::invalid_argument& e) {
     return reportBadInput("dam-break-on-obstacle", e.what());
   }
-  Simulation& sim = scene->simulation;
+  Simulation& sim = *scene->simulation;
   std::optional<SceneRunner> runner;
   try {
     runner.emplace("dam-break-on-obstacle", sim, options, obstacleProbes(*scene, 1e-3));
   } catch (const std::runtime_error& e) {
     return reportBadInput("dam-break-on-obstacle", std::string("--out: ") + e.what());
   }
+  // The obstacle's pose and the fluid's load on it, static or not.
+  std::optional<BodyOutput> bodyOutput;
+  SceneHooks hooks;
+  hooks.step = [&] { return scene->step(); };
+  if (scene->hasObstacle) {
+    std::vector<TriangleMesh> meshes;
+    if (scene->world)
+      meshes = meshesOf(*scene->world);
+    else
+      meshes.push_back(coupling::shapeSurfaceMesh(coupling::BoxShape{scene->obstacle.size()}));
+    bodyOutput.emplace(runner->folder(), std::move(meshes), !options.noOutput);
+    hooks.bodyInterval = bodyRate > 0 ? 1.0 / bodyRate : 0.0;
+    hooks.bodiesNeedBoundaryForces = !scene->world;
+    hooks.onBodySample = [&](double t) { bodyOutput->addRow(t, {scene->obstacleState()}); };
+    hooks.onFrame = [&](std::size_t frame, double t) { bodyOutput->writeFrame(frame, t, {scene->obstacleState()}); };
+  }
+  runner.emplace("dam-break-on-obstacle", sim, options, obstacleProbes(*scene, 1e-3), hooks);
   std::printf("dam-break-on-obstacle: %zu fluid particles, %zu boundary particles, dx %.4g m, c0 %.3g m/s, "
               "nu %.3g m^2/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), double(def.particleSpacing),
               double(soundSpeed(sim.parameters().eos)), double(sim.parameters().viscosity), sim.executor().threads());
   const SceneReport report = runner->run();
+  if (bodyOutput) bodyOutput->flush();
   const nlohmann::json validation = compareWithKleefsman2005(*scene, report);
   runner->writeSummary({{"validation", validation}}, report);
   if (report.failure)

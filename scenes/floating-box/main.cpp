@@ -7,11 +7,9 @@
 #include <cstdio>
 
 #include "FloatingBox.hpp"
+#include "BodyOutput.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
-#include "sph/output/BodyMeshWriter.hpp"
-#include "sph/output/CsvTable.hpp"
-#include "sph/output/PvdSeries.hpp"
 
 using namespace sph;
 using namespace sph::scenes;
@@ -27,6 +25,7 @@ int main(int argc, char** argv) {
   std::vector<double> boxSize{def.boxSize.x(), def.boxSize.y(), def.boxSize.z()};
   double density = def.boxDensity, depth = def.waterDepth, tilt = 0, boxZ = -1, alpha = def.artificialViscosity;
   int boxes = 1;
+  double bodyRate = 0;
   CLI::App app("floating-box: boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet "
                "bodies act on each other every step. Solver: wcsph (default) or classic.",
                "floating-box");
@@ -40,6 +39,8 @@ int main(int argc, char** argv) {
   app.add_option("--tilt", tilt, "initial rotation about the x axis [deg], [-90, 90]")->capture_default_str();
   app.add_option("--boxes", boxes, "number of boxes, side by side along x, [1, 64]")->capture_default_str();
   app.add_option("--alpha", alpha, "artificial viscosity alpha: nu = alpha h c0 / 10")->check(nonNegative())->capture_default_str();
+  app.add_option("--body-rate", bodyRate, "rows of bodies.csv per simulated second (default: one per frame)")
+      ->check(positive());
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
 
   def.particleSpacing = Real(options.particleSpacing);
@@ -79,38 +80,10 @@ int main(int argc, char** argv) {
   } catch (const std::runtime_error& e) {
     return reportBadInput("floating-box", std::string("--out: ") + e.what());
   }
-  std::vector<std::string> columns{"time"};
-  for (std::size_t b = 0; b < world.bodyCount(); ++b)
-    for (const char* name : {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy",
-                             "fz", "tx", "ty", "tz"})
-      columns.push_back(std::string(name) + "_" + std::to_string(b));
-  output::CsvTable bodiesCsv(runner->folder() / "bodies.csv", columns);
-  output::PvdSeries bodiesPvd(runner->folder() / "bodies.pvd");
-  hooks.onSample = [&](double t) {
-    if (options.noOutput) return;
-    std::vector<double> row{t};
-    for (std::size_t b = 0; b < world.bodyCount(); ++b) {
-      const Vec3 x = world.position(b), v = world.linearVelocity(b), w = world.angularVelocity(b);
-      const auto q = world.orientation(b);
-      const Vec3 f = sim.bodies().force(std::uint32_t(b)), tau = sim.bodies().torque(std::uint32_t(b));
-      for (double value : {double(x.x()), double(x.y()), double(x.z()), double(q.w()), double(q.x()), double(q.y()),
-                           double(q.z()), double(v.x()), double(v.y()), double(v.z()), double(w.x()), double(w.y()),
-                           double(w.z()), double(f.x()), double(f.y()), double(f.z()), double(tau.x()),
-                           double(tau.y()), double(tau.z())})
-        row.push_back(value);
-    }
-    bodiesCsv.addRow(row);
-  };
-  hooks.onFrame = [&](std::size_t frame, double t) {
-    std::vector<output::PosedBox> posed;
-    for (std::size_t b = 0; b < world.bodyCount(); ++b)
-      posed.push_back({world.position(b), world.orientation(b), std::get<coupling::BoxShape>(world.definition(b).shape).size,
-                       world.linearVelocity(b), sim.bodies().force(std::uint32_t(b))});
-    const std::string name = output::frameFileName("bodies", frame);
-    output::writeBoxesVtp(runner->folder() / name, posed);
-    bodiesPvd.add(t, name);
-    bodiesCsv.flush();
-  };
+  BodyOutput bodyOutput(runner->folder(), meshesOf(world), !options.noOutput);
+  hooks.bodyInterval = bodyRate > 0 ? 1.0 / bodyRate : 0.0;
+  hooks.onBodySample = [&](double t) { bodyOutput.addRow(t, snapshotsOf(world, sim.bodies())); };
+  hooks.onFrame = [&](std::size_t frame, double t) { bodyOutput.writeFrame(frame, t, snapshotsOf(world, sim.bodies())); };
   runner.emplace("floating-box", sim, options, probes, hooks);
 
   std::printf("floating-box: %zu fluid particles, %zu boundary + %zu body particles, %zu box(es) of %.0f kg/m^3, "
@@ -118,7 +91,7 @@ int main(int argc, char** argv) {
               sim.fluidCount(), sim.boundary().size(), sim.bodies().size(), world.bodyCount(), double(density),
               double(def.particleSpacing), double(soundSpeed(sim.parameters().eos)), sim.executor().threads());
   const SceneReport report = runner->run();
-  if (!options.noOutput) bodiesCsv.flush();
+  bodyOutput.flush();
   const double expected = double(density) / 1000.0 * boxSize[2];
   nlohmann::json validation;
   double worst = 0;

@@ -15,21 +15,21 @@ TEST(DamBreakOnObstacle, BuildsTheBenchmarkGeometry) {
   DamBreakOnObstacleDef def;
   def.particleSpacing = Real(0.55 / 10);
   def.threads = 1;
-  const DamBreakOnObstacle scene = buildDamBreakOnObstacle(def);
+  const auto scene = buildDamBreakOnObstacle(def);
   // The column holds rho0 * 1.228 * 1 * 0.55 of water (to the rounding of whole layers)
-  const double mass = totalMass(scene.simulation);
+  const double mass = totalMass(*scene->simulation);
   EXPECT_NEAR(mass, 1000.0 * 1.228 * 1.0 * 0.55, 0.06 * 1000.0 * 1.228 * 0.55);
-  for (const auto& x : scene.simulation.positions()) {
+  for (const auto& x : scene->simulation->positions()) {
     EXPECT_GE(x.x(), 3.22 - 1.228 - 0.055);  // against the far end wall
     EXPECT_LE(x.z(), 0.55);
-    EXPECT_FALSE(scene.obstacle.contains(x));
+    EXPECT_FALSE(scene->obstacle.contains(x));
   }
-  EXPECT_NEAR(scene.obstacle.lower.x(), 0.6635, 1e-4);
-  EXPECT_NEAR(scene.obstacle.upper.y(), 0.698, 1e-4);
-  ASSERT_EQ(scene.probes.size(), 12u);
-  EXPECT_EQ(scene.probes[4].name, "P1");
-  EXPECT_NEAR(scene.probes[4].position.x(), scene.obstacle.upper.x(), 1e-4);  // on the front face
-  EXPECT_EQ(scene.simulation.boundary().objectCount(), 2u);                  // walls + obstacle
+  EXPECT_NEAR(scene->obstacle.lower.x(), 0.6635, 1e-4);
+  EXPECT_NEAR(scene->obstacle.upper.y(), 0.698, 1e-4);
+  ASSERT_EQ(scene->probes.size(), 12u);
+  EXPECT_EQ(scene->probes[4].name, "P1");
+  EXPECT_NEAR(scene->probes[4].position.x(), scene->obstacle.upper.x(), 1e-4);  // on the front face
+  EXPECT_EQ(scene->simulation->boundary().objectCount(), 2u);                  // walls + obstacle
 }
 
 TEST(DamBreakOnObstacle, WetBedCoversTheRestOfTheFloorButNotTheObstacle) {
@@ -38,8 +38,8 @@ TEST(DamBreakOnObstacle, WetBedCoversTheRestOfTheFloorButNotTheObstacle) {
   wet.wetBed = Real(0.05);
   const auto dryScene = buildDamBreakOnObstacle(dry);
   const auto wetScene = buildDamBreakOnObstacle(wet);
-  EXPECT_GT(wetScene.simulation.fluidCount(), dryScene.simulation.fluidCount());
-  for (const auto& x : wetScene.simulation.positions()) EXPECT_FALSE(wetScene.obstacle.contains(x));
+  EXPECT_GT(wetScene->simulation->fluidCount(), dryScene->simulation->fluidCount());
+  for (const auto& x : wetScene->simulation->positions()) EXPECT_FALSE(wetScene->obstacle.contains(x));
 }
 
 TEST(DamBreakOnObstacle, RejectsImpossibleGeometry) {
@@ -78,8 +78,8 @@ TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
   DamBreakOnObstacleDef def;
   def.particleSpacing = Real(0.055);
   def.threads = 2;
-  DamBreakOnObstacle scene = buildDamBreakOnObstacle(def);
-  Simulation& sim = scene.simulation;
+  auto scene = buildDamBreakOnObstacle(def);
+  Simulation& sim = *scene->simulation;
   double h3 = 0, p1 = 0;
   while (sim.time() < 0.6) {
     const auto failure = sim.step();
@@ -87,7 +87,7 @@ TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
     if (sim.stepCount() % 20 == 0) {
       const FluidSampler sampler(sim);
       h3 = std::max(h3, sampler.waterHeight(Real(1.488), Real(0.5), 0, Real(1)));
-      p1 = std::max(p1, sampler.pressure(scene.probes[4].position).value_or(0.0));
+      p1 = std::max(p1, sampler.pressure(scene->probes[4].position).value_or(0.0));
     }
   }
   EXPECT_GT(h3, 0.05);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "sph/Real.hpp"
+#include "sph/TriangleMesh.hpp"
 
 namespace sph::coupling {
 
@@ -36,7 +37,29 @@ struct CylinderShape {
   Real radius = Real(0.05);  ///< [m]
   Real height = Real(0.1);   ///< along the body's z axis [m]
 };
-using Shape = std::variant<BoxShape, SphereShape, CylinderShape>;
+/// A convex polyhedron, in the body frame: its centroid at the origin and
+/// its axes the principal axes of inertia (made by makeConvexHull).
+struct ConvexHullShape {
+  std::shared_ptr<const TriangleMesh> mesh;  ///< closed, outward-wound, convex
+  std::vector<Eigen::Matrix<Real, 4, 1>> planes;  ///< (n, d) per face: inside where n . x <= d
+  double volume = 0;                              ///< [m^3]
+  Vec3d principalInertia = Vec3d::Zero();         ///< per unit density [m^5]
+};
+using Shape = std::variant<BoxShape, SphereShape, CylinderShape, ConvexHullShape>;
+
+/// A convex hull and where its body frame sits in the frame the mesh was
+/// given in: x_mesh = centroid + rotation * x_body. A body meant to have pose
+/// (t, q) in the mesh's own frame gets position t + q * centroid and
+/// orientation q * rotation.
+struct ConvexHull {
+  ConvexHullShape shape;
+  Vec3 centroid = Vec3::Zero();
+  Eigen::Quaternion<Real> rotation = Eigen::Quaternion<Real>::Identity();
+};
+/// Throws std::invalid_argument if the mesh is not closed (every edge shared
+/// by exactly two triangles, in opposite directions), is inside out, or is
+/// not convex.
+ConvexHull makeConvexHull(const TriangleMesh& mesh);
 
 /// Volume [m^3] of a shape.
 double shapeVolume(const Shape& shape);

@@ -1,7 +1,7 @@
 #pragma once
 /// Writes rigid bodies as surface meshes posed in world space (.vtp), with
 /// cell data `body_id`, `velocity` [m/s] and `force` [N] (the fluid's), so
-/// ParaView shows them with the fluid frames. Boxes only for now.
+/// ParaView shows them with the fluid frames.
 
 #include <Eigen/Geometry>
 
@@ -9,18 +9,19 @@
 #include <vector>
 
 #include "sph/Real.hpp"
+#include "sph/TriangleMesh.hpp"
 
 namespace sph::output {
 
-struct PosedBox {
-  Vec3 centre = Vec3::Zero();
+struct PosedMesh {
+  const TriangleMesh* mesh = nullptr;  ///< in the body frame
+  Vec3 centre = Vec3::Zero();          ///< body frame origin in world space [m]
   Eigen::Quaternion<Real> orientation = Eigen::Quaternion<Real>::Identity();
-  Vec3 size = Vec3::Ones();  ///< full edge lengths [m]
   Vec3 velocity = Vec3::Zero();
   Vec3 force = Vec3::Zero();
 };
 
 /// Atomic (temporary name, then rename); throws std::runtime_error naming the file.
-void writeBoxesVtp(const std::filesystem::path& path, const std::vector<PosedBox>& boxes);
+void writeBodiesVtp(const std::filesystem::path& path, const std::vector<PosedMesh>& bodies);
 
 }  // namespace sph::output

@@ -1,0 +1,63 @@
+#pragma once
+/// What a scene writes about its rigid bodies:
+///
+///   bodies.csv             time, then per body b: x_b y_b z_b (centre of
+///                          mass), qw_b qx_b qy_b qz_b (orientation), vx_b ..,
+///                          wx_b .. (linear, angular velocity), fx_b ..,
+///                          tx_b .. (fluid force [N] and torque about the
+///                          centre [N m])
+///   bodies_NNNNNN.vtp      each body's surface in world space, with the
+///   bodies.pvd             fluid frames' times
+///
+/// Bullet bodies and static obstacles (which report the fluid's load but do
+/// not move) are written alike.
+
+#include <Eigen/Geometry>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/DynamicBoundary.hpp"
+#include "sph/TriangleMesh.hpp"
+#include "sph/coupling/RigidBodyWorld.hpp"
+#include "sph/output/CsvTable.hpp"
+#include "sph/output/PvdSeries.hpp"
+
+namespace sph::scenes {
+
+struct BodySnapshot {
+  Vec3 position = Vec3::Zero();
+  Eigen::Quaternion<Real> orientation = Eigen::Quaternion<Real>::Identity();
+  Vec3 linearVelocity = Vec3::Zero();
+  Vec3 angularVelocity = Vec3::Zero();
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+};
+
+class BodyOutput {
+ public:
+  /// `meshes`: each body's surface in its own frame. Writes nothing when
+  /// `enabled` is false.
+  BodyOutput(const std::filesystem::path& folder, std::vector<TriangleMesh> meshes, bool enabled);
+
+  void addRow(double time, const std::vector<BodySnapshot>& bodies);
+  /// bodies_<frame>.vtp, its entry in bodies.pvd, and bodies.csv so far.
+  void writeFrame(std::size_t frame, double time, const std::vector<BodySnapshot>& bodies);
+  void flush();
+
+ private:
+  std::filesystem::path m_folder;
+  std::vector<TriangleMesh> m_meshes;
+  std::optional<output::CsvTable> m_table;
+  std::optional<output::PvdSeries> m_series;
+};
+
+/// The state of every Bullet body, with the fluid's force and torque of the
+/// last step (body b of the world is body b of `bodies`).
+std::vector<BodySnapshot> snapshotsOf(const coupling::RigidBodyWorld& world, const DynamicBoundary& bodies);
+/// Every Bullet body's surface mesh.
+std::vector<TriangleMesh> meshesOf(const coupling::RigidBodyWorld& world);
+
+}  // namespace sph::scenes
