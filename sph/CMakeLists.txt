@@ -8,10 +8,12 @@ add_library(sph
   src/BoxSampling.cpp
   src/DynamicBoundary.cpp
   src/Simulation.cpp
+  src/DivergenceFreeSolver.cpp
   src/BlowUpGuard.cpp
   src/FluidDiagnostics.cpp
   src/FluidSampler.cpp
   src/TriangleMesh.cpp
+  src/ParameterChoice.cpp
 )
 target_include_directories(sph PUBLIC include PRIVATE src)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -87,21 +87,24 @@ ConvexHull makeConvexHull(const TriangleMesh& mesh) {
 }
 
 namespace {
-std::unique_ptr<btCollisionShape> makeShape(const Shape& shape) {
+/// The shape grown by `grow` [m] on every side.
+std::unique_ptr<btCollisionShape> makeShape(const Shape& shape, Real grow) {
   return std::visit(
-      [](const auto& s) -> std::unique_ptr<btCollisionShape> {
+      [grow](const auto& s) -> std::unique_ptr<btCollisionShape> {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, BoxShape>) return std::make_unique<btBoxShape>(toBullet(Real(0.5) * s.size));
-        if constexpr (std::is_same_v<S, SphereShape>) return std::make_unique<btSphereShape>(btScalar(s.radius));
+        if constexpr (std::is_same_v<S, BoxShape>)
+          return std::make_unique<btBoxShape>(toBullet(Real(0.5) * s.size + Vec3::Constant(grow)));
+        if constexpr (std::is_same_v<S, SphereShape>) return std::make_unique<btSphereShape>(btScalar(s.radius + grow));
         if constexpr (std::is_same_v<S, CylinderShape>)
-          return std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, Real(0.5) * s.height));
+          return std::make_unique<btCylinderShapeZ>(
+              btVector3(s.radius + grow, s.radius + grow, Real(0.5) * s.height + grow));
         if constexpr (std::is_same_v<S, ConvexHullShape>) {
           auto hull = std::make_unique<btConvexHullShape>();
           for (const Vec3& v : s.mesh->vertices) hull->addPoint(toBullet(v), false);
           hull->recalcLocalAabb();
-          // Unlike btBoxShape's, a hull's margin lies outside its surface: keep
-          // it small, so that contact is where the fluid sees the surface.
-          hull->setMargin(btScalar(0.001));
+          // Unlike btBoxShape's, a hull's margin lies outside its surface: it
+          // is the growth (at least 1 mm, which Bullet's GJK needs).
+          hull->setMargin(btScalar(std::max(grow, Real(0.001))));
           return hull;
         }
       },
@@ -126,7 +129,8 @@ RigidBodyWorld::~RigidBodyWorld() {
 
 std::size_t RigidBodyWorld::addBody(const RigidBodyDef& def) {
   if (!(def.density > 0) && !(def.mass > 0)) throw std::invalid_argument("a body needs a positive density or mass");
-  auto shape = makeShape(def.shape);
+  if (!(def.contactMargin >= 0)) throw std::invalid_argument("a body's contact margin must not be negative");
+  auto shape = makeShape(def.shape, def.contactMargin);
   const btScalar mass = def.dynamic ? btScalar(def.mass > 0 ? double(def.mass) : def.density * shapeVolume(def.shape))
                                     : btScalar(0);
   btVector3 inertia(0, 0, 0);
@@ -134,7 +138,7 @@ std::size_t RigidBodyWorld::addBody(const RigidBodyDef& def) {
     if (const auto* hull = std::get_if<ConvexHullShape>(&def.shape))  // exact, principal axes
       inertia = toBullet((double(mass) / hull->volume * hull->principalInertia).cast<Real>());
     else
-      shape->calculateLocalInertia(mass, inertia);
+      makeShape(def.shape, 0)->calculateLocalInertia(mass, inertia);  // the true shape's
   }
   btTransform start;
   start.setOrigin(toBullet(def.position));

@@ -35,6 +35,7 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   fluid.particleSpacing = dx;
   const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * kGravity) * height);
   fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
+  fluid.solver = def.solver;
   fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
   fluid.wallViscosity = def.wallViscosity;
 

@@ -20,6 +20,7 @@ struct DamBreakDef {
   Real tankLength = Real(10 * 0.05715);       ///< along the flow [m]
   Real tankWidth = Real(0.02);                ///< across the slice [m]
   EosChoice eos = EosChoice::Tait;
+  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
   Real soundSpeedFactor = 10;   ///< c0 = factor sqrt(2 g columnHeight)
   Real artificialViscosity = Real(0.1);  ///< nu = alpha h c0 / 10
   /// The experiment is two-dimensional: the slice's side walls must not

@@ -130,6 +130,7 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
   fluid.particleSpacing = dx;
   const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * 9.81) * def.column.z());
   fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
+  fluid.solver = def.solver;
   fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
   fluid.wallViscosity = def.wallViscosity;
 
@@ -165,7 +166,8 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
     coupling::RigidBodyDef body;
     body.shape = coupling::BoxShape{def.obstacleSize};
     body.density = def.obstacleDensity;
-    body.position = Real(0.5) * (obstacle.lower + obstacle.upper);
+    body.contactMargin = Real(0.5) * dx;  // it stands on the floor through this margin
+    body.position = Real(0.5) * (obstacle.lower + obstacle.upper) + Vec3(0, 0, body.contactMargin);
     scene->world->addBody(body);
     bodies = coupling::sampleBodies(*scene->world, dx);
   } else if (hasObstacle) {

@@ -46,6 +46,7 @@ struct DamBreakOnObstacleDef {
   bool dynamicObstacle = false;                    ///< a Bullet body instead of a static boundary
   Real obstacleDensity = 800;                      ///< [kg/m^3], dynamic obstacle only
   EosChoice eos = EosChoice::Tait;
+  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
   Real soundSpeedFactor = 10;                      ///< c0 = factor sqrt(2 g column height)
   Real artificialViscosity = Real(0.1);            ///< nu = alpha h c0 / 10
   /// Wall friction [m^2/s]. The artificial viscosity is there for stability,

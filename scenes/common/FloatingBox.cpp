@@ -36,6 +36,7 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   fluid.particleSpacing = dx;
   const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * 9.81) * scene->waterDepth);
   fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
+  fluid.solver = def.solver;
   fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
   fluid.wallViscosity = 0;
   require(def.timeStepScale > 0 && def.timeStepScale * fluid.timeStep.cfl <= 1 && def.timeStepScale * fluid.timeStep.force <= 1,
@@ -53,6 +54,7 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
     body.shape = coupling::BoxShape{def.boxSize};
     body.density = def.boxDensity;
     body.dynamic = !def.fixedBoxes;
+    body.contactMargin = Real(0.5) * dx;
     body.position = Vec3(gap + (gap + def.boxSize.x()) * Real(k) + Real(0.5) * def.boxSize.x(), Real(0.5) * def.tank.y(),
                          centreZ);
     body.orientation = Eigen::Quaternion<Real>(Eigen::AngleAxis<Real>(def.tiltDegrees * kPi / 180, Vec3::UnitX()));

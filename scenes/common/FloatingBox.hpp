@@ -22,6 +22,7 @@ struct FloatingBoxDef {
   Real tiltDegrees = 0;                     ///< initial rotation about x [deg]
   int boxes = 1;                            ///< several, side by side along x
   EosChoice eos = EosChoice::Tait;
+  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
   Real soundSpeedFactor = 10;               ///< c0 = factor sqrt(2 g depth)
   Real artificialViscosity = Real(0.5);     ///< nu = alpha h c0 / 10; damps the heave
   Real timeStepScale = 1;                   ///< scales the CFL and force time-step factors

@@ -40,6 +40,7 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   const Real g = -fluid.gravity.z();
   const Real c0 = def.soundSpeed ? *def.soundSpeed : def.soundSpeedFactor * std::sqrt(Real(2) * g * depth);
   fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
+  fluid.solver = def.solver;
   const Real h = Real(0.5) * fluid.supportRadius();
   fluid.viscosity = def.viscosity ? *def.viscosity : def.artificialViscosity * h * c0 / Real(10);
 

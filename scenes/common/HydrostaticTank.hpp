@@ -19,6 +19,7 @@ struct HydrostaticTankDef {
   Real waterDepth = Real(0.4);        ///< H [m], rounded to whole layers of dx
   Real tankWidth = Real(0.4);         ///< inner length of the square floor [m]
   EosChoice eos = EosChoice::Tait;
+  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
   KernelChoice kernel = KernelChoice::CubicSpline;
   /// Speed of sound c0 = factor * sqrt(2 g H) [m/s] unless soundSpeed is given;
   /// 10 keeps the density error near 1 % (Monaghan 1994).

@@ -26,12 +26,16 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
   app.add_flag("--write-boundary", o.writeBoundary, "also write the boundary particles (boundary.vtp)");
   app.add_option("--threads", o.threads, "OpenMP threads, 0 = all cores")->check(CLI::Range(0, 1024))->capture_default_str();
   app.add_option("--max-steps", o.maxSteps, "stop after this many steps (0: no limit)")->capture_default_str();
-  app.add_option("--solver", o.solver, "wcsph (Tait EOS) or classic (p = k (rho - rho0))")
-      ->check(CLI::IsMember({"wcsph", "classic"}))
+  app.add_option("--solver", o.solver,
+                 "dfsph (incompressible, Bender & Koschier), wcsph (Tait EOS) or classic (p = k (rho - rho0))")
+      ->check(CLI::IsMember({"dfsph", "wcsph", "classic"}))
       ->capture_default_str();
 }
 
 EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Classic : EosChoice::Tait; }
+PressureSolver pressureSolverFor(const std::string& solver) {
+  return solver == "dfsph" ? PressureSolver::Dfsph : PressureSolver::Wcsph;
+}
 
 SceneRunner::SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes,
                          SceneHooks hooks)
@@ -127,6 +131,15 @@ SceneReport SceneRunner::run() {
       report.failure = failure;
       break;
     }
+    {
+      const SolverStats& stats = sim.lastSolverStats();
+      report.meanDensityIterations += stats.densityIterations;
+      report.meanDivergenceIterations += stats.divergenceIterations;
+      report.maxDensityIterations = std::max(report.maxDensityIterations, stats.densityIterations);
+      report.maxDivergenceIterations = std::max(report.maxDivergenceIterations, stats.divergenceIterations);
+      report.worstSolvedDensityError = std::max(report.worstSolvedDensityError, stats.densityError);
+      report.worstSolvedDivergenceError = std::max(report.worstSolvedDivergenceError, stats.divergenceError);
+    }
     const bool last = sim.time() >= m_options.endTime || (limited && sim.stepCount() >= m_options.maxSteps);
     const bool due = sim.time() >= nextProbe || last;
     const bool forcesReady = !m_probes.needsBoundaryForces || sim.boundaryForcesStep() == sim.stepCount();
@@ -148,6 +161,10 @@ SceneReport SceneRunner::run() {
   if (!report.failure) writeFrame();  // the final state, unless the guard rejected it
   if (write) probeTable.flush();
   if (densitySamples > 0) report.meanDensityError /= densitySamples;
+  if (sim.stepCount() > 0) {
+    report.meanDensityIterations /= double(sim.stepCount());
+    report.meanDivergenceIterations /= double(sim.stepCount());
+  }
   report.wallSeconds = wall();
   progress(true);
   return report;
@@ -185,6 +202,20 @@ nlohmann::json SceneRunner::summary(const SceneReport& report) const {
   j["density_error"] = {{"max", report.worstDensityError.max},
                         {"max_of_mean", report.worstDensityError.mean},
                         {"mean", report.meanDensityError}};
+  if (p.solver == PressureSolver::Dfsph) {
+    const auto& d = p.dfsph;
+    j["dfsph"] = {{"density_tolerance", d.densityTolerance},
+                  {"divergence_tolerance", d.divergenceTolerance},
+                  {"min_iterations", d.minIterations},
+                  {"max_iterations", d.maxIterations},
+                  {"cfl", d.cfl},
+                  {"density_iterations", {{"mean", report.meanDensityIterations}, {"max", report.maxDensityIterations}}},
+                  {"divergence_iterations",
+                   {{"mean", report.meanDivergenceIterations}, {"max", report.maxDivergenceIterations}}},
+                  {"worst_density_error_reached", report.worstSolvedDensityError},
+                  {"worst_divergence_error_reached", report.worstSolvedDivergenceError}};
+  }
+  j["mean_time_step"] = sim.stepCount() > 0 ? sim.time() / double(sim.stepCount()) : 0.0;
   j["frames"] = report.frames;
   if (report.failure) {
     j["failure"] = {{"check", report.failure->check},

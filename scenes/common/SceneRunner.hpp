@@ -34,13 +34,15 @@ struct CommonOptions {
   bool writeBoundary = false;     ///< --write-boundary
   int threads = 0;                ///< --threads, 0 = all cores
   std::uint64_t maxSteps = 0;     ///< --max-steps, 0 = no limit
-  std::string solver = "wcsph";   ///< --solver wcsph|classic
+  std::string solver = "wcsph";   ///< --solver dfsph|wcsph|classic
 };
 
 void addCommonOptions(CLI::App& app, CommonOptions& options);
 
 /// The equation of state that --solver names.
 EosChoice eosForSolver(const std::string& solver);
+/// Dfsph for "dfsph", else Wcsph (with the EOS eosForSolver names).
+PressureSolver pressureSolverFor(const std::string& solver);
 
 /// Probes sampled every `interval` seconds into probes.csv.
 /// Samples are taken after the first step that ends at or after each multiple
@@ -61,6 +63,11 @@ struct SceneReport {
   std::size_t frames = 0;
   DensityErrorStats worstDensityError;  ///< max over samples of mean and of max
   double meanDensityError = 0;          ///< mean over samples of the mean error
+  /// DFSPH: iterations per step (density and divergence solves), mean and
+  /// max, and the largest mean error each solve ended with.
+  double meanDensityIterations = 0, meanDivergenceIterations = 0;
+  int maxDensityIterations = 0, maxDivergenceIterations = 0;
+  double worstSolvedDensityError = 0, worstSolvedDivergenceError = 0;
   std::vector<std::vector<double>> probeRows;  ///< time first
   std::vector<std::string> probeColumns;       ///< "time" first
 };

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   def.obstacleDensity = Real(obstacleDensity);
   def.artificialViscosity = Real(alpha);
   def.eos = eosForSolver(options.solver);
+  def.solver = pressureSolverFor(options.solver);
   def.threads = options.threads;
   std::unique_ptr<DamBreakOnObstacle> scene;
   try {

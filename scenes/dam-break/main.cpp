@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   def.tankLength = Real(length);
   def.tankWidth = Real(width);
   def.eos = eosForSolver(options.solver);
+  def.solver = pressureSolverFor(options.solver);
   def.artificialViscosity = Real(alpha);
   def.threads = options.threads;
   std::optional<DamBreak> scene;

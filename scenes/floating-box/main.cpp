@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   def.artificialViscosity = Real(alpha);
   if (boxZ > 0) def.boxZ = Real(boxZ);
   def.eos = eosForSolver(options.solver);
+  def.solver = pressureSolverFor(options.solver);
   def.threads = options.threads;
   std::unique_ptr<FloatingBox> scene;
   try {

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   def.waterDepth = Real(depth);
   def.tankWidth = Real(width);
   def.eos = eosForSolver(options.solver);
+  def.solver = pressureSolverFor(options.solver);
   def.kernel = *parseKernelChoice(kernel);
   def.threads = options.threads;
   if (soundSpeed > 0) def.soundSpeed = Real(soundSpeed);

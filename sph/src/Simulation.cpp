@@ -30,6 +30,12 @@ void validate(const FluidParameters& p) {
   require(t.viscous > 0 && t.viscous <= 1, "viscous time-step factor must lie in (0, 1]");
   require(t.maxTimeStep > 0, "maximum time step must be positive");
   require(p.reorderInterval >= 0, "reorder interval must not be negative");
+  const auto& d = p.dfsph;
+  require(d.densityTolerance > 0 && d.divergenceTolerance > 0, "DFSPH tolerances must be positive");
+  require(d.minIterations >= 0 && d.maxIterations >= std::max(d.minIterations, 1),
+          "DFSPH iterations: need 0 <= min <= max, max >= 1");
+  require(d.cfl > 0 && d.cfl <= 1, "DFSPH CFL factor must lie in (0, 1]");
+  require(d.warmStart >= 0 && d.warmStart <= 1, "DFSPH warm start must lie in [0, 1]");
 }
 
 }  // namespace
@@ -51,6 +57,12 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
   m_acceleration = m_fluid.addField<Vec3>("acceleration", Vec3::Zero());
   m_density = m_fluid.addField<Real>("density", m_parameters.restDensity);
   m_pressure = m_fluid.addField<Real>("pressure", Real(0));
+  if (m_parameters.solver == PressureSolver::Dfsph) {
+    m_factor = m_fluid.addField<Real>("dfsph_factor", Real(0));
+    m_impulse = m_fluid.addField<Real>("dfsph_impulse", Real(0));
+    m_densityImpulse = m_fluid.addField<Real>("dfsph_density_impulse", Real(0));
+    m_divergenceImpulse = m_fluid.addField<Real>("dfsph_divergence_impulse", Real(0));
+  }
   m_fluid.append(fluidPositions.size());
   std::copy(fluidPositions.begin(), fluidPositions.end(), m_fluid.get(m_position).begin());
 
@@ -64,6 +76,7 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
 }
 
 std::optional<GuardViolation> Simulation::step() {
+  if (m_parameters.solver == PressureSolver::Dfsph) return stepDivergenceFree();
   updateNeighbors();
   computeDensity();
   {
@@ -197,7 +210,7 @@ void withPressureForm(const FluidParameters& parameters, Real mass, Body&& body)
 
 }  // namespace
 
-void Simulation::computeAccelerations() {
+void Simulation::computeAccelerations(bool pressureTerms) {
   ScopedPhaseTimer timer(m_profile, Phase::Forces);
   const Vec3* x = positions().data();
   const Vec3* v = velocities().data();
@@ -207,11 +220,13 @@ void Simulation::computeAccelerations() {
   const Real m = m_mass;
   const Real nu = m_parameters.viscosity;
   const Real nuWall = m_parameters.effectiveWallViscosity();
+  const Real rho0 = m_parameters.restDensity;
   const Vec3 g = m_parameters.gravity;
   const WallRepulsion repulsion = wallRepulsion();
   const auto views = boundaryViews();
-  auto run = [&](const auto& kernels, const auto& pressure, auto withViscosity) {
+  auto run = [&](const auto& kernels, const auto& pressure, auto withViscosity, auto withPressure) {
     constexpr bool kViscous = decltype(withViscosity)::value;
+    constexpr bool kPressure = decltype(withPressure)::value;
     const auto& gradW = kernels.gradient;
     const auto& viscW = kernels.viscosity;
     m_executor.forEach(m_fluid.size(), [&](std::size_t i) {
@@ -224,7 +239,7 @@ void Simulation::computeAccelerations() {
       for (const std::uint32_t j : m_fluidNeighbors.of(i)) {
         const Vec3 rij = xi - x[j];
         const Real r = rij.norm();
-        pressureSum += pressure.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
+        if constexpr (kPressure) pressureSum += pressure.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
         if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / rho[j]) * (v[j] - vi);
       }
       Vec3 wallPressureSum = Vec3::Zero();  // sum_b wall(i, p_b) psi_b grad W_ib
@@ -235,34 +250,44 @@ void Simulation::computeAccelerations() {
         for (const std::uint32_t b : view.neighbors->of(i)) {
           const Vec3 rib = xi - view.x[b];
           const Real r = rib.norm();
-          const Real pb = mirroredPressure(pi, rhoi, g, xi, view.x[b]);
-          wallPressureSum += (pressure.wall(pi, rhoi, pb) * view.psi[b]) * gradW.gradient(rib, r);
+          if constexpr (kPressure) {
+            const Real pb = mirroredPressure(pi, rhoi, g, xi, view.x[b]);
+            wallPressureSum += (pressure.wall(pi, rhoi, pb) * view.psi[b]) * gradW.gradient(rib, r);
+            repulsionSum += repulsion.weight(r) * rib;
+          }
           if constexpr (kViscous) {
             const Vec3 relative = view.v ? Vec3(view.v[b] - vi) : Vec3(-vi);
             wallFriction += (view.psi[b] * viscW.laplacian(r)) * relative;
           }
-          repulsionSum += repulsion.weight(r) * rib;
         }
       }
       Vec3 ai = g - pressureSum - wallPressureSum + repulsion.strength * repulsionSum;
-      if constexpr (kViscous) ai += nu * m * viscositySum + nuWall * wallFriction;  // eq. (14)
+      // eq. (14), a_i = f_i / rho_i with mu = nu rho0: symmetric in i and j,
+      // so fluid-fluid friction conserves momentum (with 1 / rho_j alone it
+      // did not: a box ploughing into a blob lost 1.2 % of the total)
+      if constexpr (kViscous) ai += (nu * m * rho0 / rhoi) * viscositySum + nuWall * wallFriction;
       a[i] = ai;
     });
   };
   std::visit(
       [&](const auto& kernels) {
         withPressureForm(m_parameters, m, [&](const auto& pressure) {
-          if (nu > 0 || nuWall > 0)
-            run(kernels, pressure, std::true_type{});
+          const bool viscous = nu > 0 || nuWall > 0;
+          if (pressureTerms && viscous)
+            run(kernels, pressure, std::true_type{}, std::true_type{});
+          else if (pressureTerms)
+            run(kernels, pressure, std::false_type{}, std::true_type{});
+          else if (viscous)
+            run(kernels, pressure, std::true_type{}, std::false_type{});
           else
-            run(kernels, pressure, std::false_type{});
+            run(kernels, pressure, std::false_type{}, std::false_type{});
         });
       },
       m_kernels);
 }
 
 void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, NeighborList& transpose,
-                                 std::vector<Vec3>& out) const {
+                                 std::vector<Vec3>& out, bool pressureTerms) const {
   // Transpose the fluid -> boundary lists (a counting sort over the pairs, in
   // fluid order), then gather per boundary particle: no scatter, no atomics.
   const NeighborList& forward = *view.neighbors;
@@ -293,13 +318,15 @@ void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, Ne
               const Vec3 rib = x[i] - view.x[b];
               const Real r = rib.norm();
               // Reaction -m a_i(b) of the pressure, friction and repulsion terms above.
-              const Real pb = mirroredPressure(p[i], rho[i], g, x[i], view.x[b]);
-              force += (m * pressure.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
+              if (pressureTerms) {
+                const Real pb = mirroredPressure(p[i], rho[i], g, x[i], view.x[b]);
+                force += (m * pressure.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
+                force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
+              }
               if (nuWall > 0) {
                 const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
                 force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;
               }
-              force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
             }
             out[b] = force;
           });
@@ -308,21 +335,24 @@ void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, Ne
       m_kernels);
 }
 
-void Simulation::computeBoundaryForces() {
+void Simulation::computeBoundaryForces(bool pressureTerms) {
   ScopedPhaseTimer timer(m_profile, Phase::BoundaryForces);
-  gatherReactions(boundaryViews()[0], m_boundary.size(), m_boundaryToFluid, m_boundaryForces);
+  gatherReactions(boundaryViews()[0], m_boundary.size(), m_boundaryToFluid, m_boundaryForces, pressureTerms);
   m_boundaryForcesStep = m_steps + 1;  // the step being taken
 }
 
-void Simulation::computeBodyForces() {
+void Simulation::computeBodyForces(bool pressureTerms) {
   ScopedPhaseTimer timer(m_profile, Phase::BoundaryForces);
-  gatherReactions(boundaryViews()[1], m_dynamic.size(), m_dynamicToFluid, m_dynamicForces);
-  m_dynamic.sumReactions(m_dynamicForces);
+  gatherReactions(boundaryViews()[1], m_dynamic.size(), m_dynamicToFluid, m_dynamicForces, pressureTerms);
+  if (pressureTerms) m_dynamic.sumReactions(m_dynamicForces);
 }
 
 Simulation::WallRepulsion Simulation::wallRepulsion() const {
   const Real c = soundSpeed(m_parameters.eos);
-  return WallRepulsion{m_parameters.wallRepulsion ? Real(0.25) * c * c / m_parameters.particleSpacing : Real(0),
+  // DFSPH's pressure keeps every particle at its rest density next to a wall:
+  // no repulsion (its strength would be the EOS's, which DFSPH does not use).
+  const bool on = m_parameters.wallRepulsion && m_parameters.solver == PressureSolver::Wcsph;
+  return WallRepulsion{on ? Real(0.25) * c * c / m_parameters.particleSpacing : Real(0),
                        m_parameters.particleSpacing};
 }
 

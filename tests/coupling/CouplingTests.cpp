@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "FloatingBox.hpp"
+#include "sph/BoxSampling.hpp"
 #include "sph/coupling/BodySampling.hpp"
 #include "sph/coupling/FluidBodyCoupling.hpp"
 
@@ -59,6 +61,46 @@ TEST(FreeFlight, SpinningBodyParticlesHaveTheRigidVelocity) {
   }
 }
 
+TEST(ActionReaction, BoxHittingABlobConservesMomentum) {
+  // Given a box moving at 1 m/s towards a resting blob of fluid, with no
+  // gravity and no walls
+  const Real dx = Real(0.02);
+  coupling::RigidBodyWorld world(Vec3::Zero());
+  coupling::RigidBodyDef box;
+  box.shape = coupling::BoxShape{Vec3::Constant(Real(0.12))};
+  box.density = 1000;
+  box.position = Vec3(Real(-0.12), Real(0.1), Real(0.1));
+  box.linearVelocity = Vec3(1, 0, 0);
+  world.addBody(box);
+  FluidParameters fluid;
+  fluid.particleSpacing = dx;
+  fluid.gravity = Vec3::Zero();
+  const Real c0 = 20;
+  fluid.eos = makeEquationOfState(EosChoice::Tait, fluid.restDensity, c0);
+  fluid.viscosity = Real(0.1) * Real(0.5) * fluid.supportRadius() * c0 / 10;  // and the same wall friction
+  GuardSettings guard;
+  guard.domain = Aabb{Vec3::Constant(-2), Vec3::Constant(2)};
+  guard.maxSpeed = c0;
+  const auto blob = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3::Constant(Real(0.2))}, dx);
+  Simulation sim(fluid, blob, StaticBoundary{}, guard, Executor(2), coupling::sampleBodies(world, dx));
+  coupling::FluidBodyCoupling coupling(world, sim);
+  auto momentum = [&] {
+    Vec3d p = world.mass(0) * world.linearVelocity(0).cast<double>();
+    for (const Vec3& v : sim.velocities()) p += double(sim.particleMass()) * v.cast<double>();
+    return p;
+  };
+  const Vec3d before = momentum();
+  // When it ploughs into the blob for 0.25 s
+  while (sim.time() < 0.25) {
+    const auto failure = coupling.step();
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+  }
+  // Then the fluid took momentum from the box (it slowed down by more than
+  // 10 %), and fluid plus box kept the total to 1e-4
+  EXPECT_LT(world.linearVelocity(0).x(), 0.9);
+  EXPECT_LT((momentum() - before).norm() / before.norm(), 1e-4);
+}
+
 FloatingBoxDef coarseTank() {
   FloatingBoxDef def;
   def.particleSpacing = Real(0.04);
@@ -100,9 +142,18 @@ TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
   EXPECT_LT(torque.norm(), 0.01 * buoyancy * 0.15);
 }
 
-TEST(FloatingBox, SettlesAtTheArchimedesDraftAndStaysUpright) {
+struct FloatCase {
+  double dx;
+  double timeStepScale;
+};
+
+class FloatingBoxAt : public ::testing::TestWithParam<FloatCase> {};
+
+TEST_P(FloatingBoxAt, SettlesAtTheArchimedesDraftAndStaysUpright) {
   // Given a 0.4 x 0.4 x 0.1 m box of density 500 dropped onto the surface
   FloatingBoxDef def = coarseTank();
+  def.particleSpacing = Real(GetParam().dx);
+  def.timeStepScale = Real(GetParam().timeStepScale);
   auto scene = buildFloatingBox(def);
   // When it floats for 2 s
   double draftSum = 0;
@@ -123,6 +174,84 @@ TEST(FloatingBox, SettlesAtTheArchimedesDraftAndStaysUpright) {
   // and it floats upright
   EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
   EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.1);
+}
+
+// Two resolutions at the default time step, two time-step factors at one.
+INSTANTIATE_TEST_SUITE_P(ResolutionsAndTimeSteps, FloatingBoxAt,
+                         ::testing::Values(FloatCase{0.05, 1.0}, FloatCase{0.04, 1.0}, FloatCase{0.05, 0.5}),
+                         [](const auto& info) {
+                           return "dx" + std::to_string(int(std::lround(info.param.dx * 1000))) + "mm_dt" +
+                                  std::to_string(int(std::lround(info.param.timeStepScale * 100))) + "pct";
+                         });
+
+/// Fluid particles inside body 0 of the scene.
+int fluidInside(const FloatingBox& scene) {
+  const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(scene.world->definition(0).shape).size;
+  const auto q = scene.world->orientation(0);
+  const Vec3 c = scene.world->position(0);
+  int inside = 0;
+  for (const Vec3& x : scene.simulation->positions())
+    inside += ((q.conjugate() * (x - c)).cwiseAbs().array() < half.array()).all() ? 1 : 0;
+  return inside;
+}
+
+TEST(SinkingBox, ComesToRestOnTheFloorThroughBulletContact) {
+  // Given a 0.2 m cube of density 2000 placed on the surface of water 0.4 m deep
+  FloatingBoxDef def = coarseTank();
+  def.tank = Vec3(0.6, 0.6, 0.7);
+  def.waterDepth = Real(0.4);
+  def.boxSize = Vec3::Constant(Real(0.2));
+  def.boxDensity = 2000;
+  auto scene = buildFloatingBox(def);
+  // When it sinks for 1.5 s (it lands at about 1.1 s)
+  while (scene->simulation->time() < 1.5) {
+    const auto failure = scene->coupling->step();
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+  }
+  // Then it rests on the floor, held by Bullet's contact: its collision
+  // shape, grown by the contact margin dx/2, touches the floor (a fluid film
+  // carrying it would leave it higher or moving)
+  const double margin = scene->world->definition(0).contactMargin;
+  EXPECT_NEAR(scene->world->position(0).z(), 0.1 + margin, 0.1 * def.particleSpacing);
+  EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.01);
+  EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
+  // and no fluid particle is inside it, or below the floor
+  EXPECT_EQ(fluidInside(*scene), 0);
+  for (const Vec3& x : scene->simulation->positions()) ASSERT_GT(x.z(), 0.0f);
+}
+
+TEST(LightBox, DroppedOntoTheWaterSettlesWithoutJitter) {
+  // Given a 0.4 x 0.4 x 0.1 m box of density 300 released 0.1 m above the water
+  FloatingBoxDef def = coarseTank();
+  def.tank = Vec3(0.8, 0.8, 0.8);
+  def.waterDepth = Real(0.4);
+  def.boxDensity = 300;
+  const double drop = 0.1;
+  def.boxZ = Real(0.4 + 0.05 + drop);
+  auto scene = buildFloatingBox(def);
+  const double start = scene->world->position(0).z();
+  // When it falls in and floats for 2.5 s
+  double fastest = 0, highest = 0;
+  std::vector<double> late;
+  while (scene->simulation->time() < 2.5) {
+    const auto failure = scene->coupling->step();
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+    fastest = std::max(fastest, double(scene->world->linearVelocity(0).norm()));
+    highest = std::max(highest, double(scene->world->position(0).z()));
+    if (scene->simulation->time() > 2.0) late.push_back(scene->world->position(0).z());
+  }
+  // Then it never moves faster than its free-fall speed at the surface
+  // (+10 %), never rises above where it started (it does not fly off),
+  EXPECT_LT(fastest, 1.1 * std::sqrt(2 * 9.81 * drop));
+  EXPECT_LE(highest, start + 1e-3);
+  // and over the last 0.5 s it is still: its height varies by less than a
+  // tenth of a spacing, it floats upright at the Archimedes draft 0.03 m
+  const auto [low, high] = std::minmax_element(late.begin(), late.end());
+  EXPECT_LT(*high - *low, 0.1 * def.particleSpacing);
+  EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.05);
+  EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
+  EXPECT_NEAR(draft(*scene, 0), 0.3 * 0.1, std::max(0.05 * 0.03, 0.5 * def.particleSpacing));
+  EXPECT_EQ(fluidInside(*scene), 0);
 }
 
 }  // namespace

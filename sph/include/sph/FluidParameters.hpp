@@ -34,6 +34,26 @@ struct TimeStepLimits {
 ///   (measured in tests/fluid). Kept for fidelity to the paper.
 enum class PressureForce { Monaghan1992, Muller2003 };
 
+/// How pressure is found.
+///   Wcsph  explicit: p from the equation of state `eos` (Tait: WCSPH; the
+///          classic p = k (rho - rho0)); time step bound by the speed of sound.
+///   Dfsph  implicit, incompressible: Bender & Koschier's divergence-free SPH
+///          (SCA 2015; IEEE TVCG 23 (2017) 1193-1206), see Simulation.hpp;
+///          `eos` is not used for pressure, and the time step is bound by the
+///          flow speed only.
+enum class PressureSolver { Wcsph, Dfsph };
+
+/// DFSPH's iteration controls (defaults: the reference implementation's).
+struct DfsphSettings {
+  Real densityTolerance = Real(1e-4);     ///< mean (rho* - rho0) / rho0 to reach: 0.01 %
+  Real divergenceTolerance = Real(1e-3);  ///< mean dt (D rho / Dt) / rho0 to reach: 0.1 %
+  int minIterations = 2;                  ///< of the density solve
+  int maxIterations = 100;                ///< of each solve
+  bool divergenceSolve = true;
+  Real cfl = Real(0.4);                   ///< dt <= cfl h / v_max, (0, 1]
+  Real warmStart = Real(0.5);             ///< fraction of last step's pressure to start from, [0, 1] (1 is unstable: measured)
+};
+
 struct FluidParameters {
   Real restDensity = 1000;                 ///< rho0 [kg/m^3]
   Real particleSpacing = Real(0.02);       ///< dx [m]; particle mass is rho0 dx^3
@@ -41,6 +61,8 @@ struct FluidParameters {
   KernelChoice kernel = KernelChoice::CubicSpline;
   EquationOfState eos = TaitEos{1000, 20};
   PressureForce pressureForce = PressureForce::Monaghan1992;
+  PressureSolver solver = PressureSolver::Wcsph;
+  DfsphSettings dfsph;
   /// Kinematic viscosity nu [m^2/s] of the paper's viscosity force (eq. 14)
   /// between fluid particles. 0 (and wallViscosity 0): no viscosity pass.
   Real viscosity = 0;

@@ -17,7 +17,7 @@
 /// Forces, as accelerations:
 ///   pressure   Monaghan 1992 (default) or Mueller et al. 2003 eq. 10, see
 ///              PressureForce in FluidParameters.hpp
-///   viscosity  a_i^v = nu sum_j m (v_j - v_i) / rho_j lap W_ij
+///   viscosity  a_i^v = nu rho0 / rho_i sum_j m (v_j - v_i) / rho_j lap W_ij
 ///                     + nu_wall sum_b psi_b (0 - v_i) lap W_ib (Mueller eq. 14)
 ///   repulsion  a_i^r = sum_b c^2 (1 - r/dx)^2 / (r dx) x_ib,  r = |x_ib| < dx
 /// The boundary terms treat b as a fluid particle of mass rho0 psi_b with the
@@ -40,6 +40,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <array>
@@ -55,6 +56,14 @@
 #include "sph/UniformGrid.hpp"
 
 namespace sph {
+
+/// What DFSPH's solves did in one step (zeros for WCSPH).
+struct SolverStats {
+  int densityIterations = 0;
+  int divergenceIterations = 0;
+  double densityError = 0;     ///< mean (rho* - rho0) / rho0 reached
+  double divergenceError = 0;  ///< mean dt (D rho / Dt) / rho0 reached
+};
 
 class Simulation {
  public:
@@ -75,6 +84,8 @@ class Simulation {
   std::size_t spilledCount() const { return m_spilled; }
   std::uint64_t stepCount() const { return m_steps; }
   Real lastTimeStep() const { return m_lastTimeStep; }
+  /// DFSPH: iterations and errors of the last step.
+  const SolverStats& lastSolverStats() const { return m_stats; }
 
   const FluidParameters& parameters() const { return m_parameters; }
   const GuardSettings& guard() const { return m_guard; }
@@ -126,16 +137,37 @@ class Simulation {
     const NeighborList* neighbors;  ///< fluid -> this set; nullptr: none
   };
   std::array<BoundaryView, 2> boundaryViews() const;  ///< static, dynamic
+  /// Reaction on every particle of a boundary set: pressure, repulsion and
+  /// friction, or friction only (pressureTerms false: DFSPH adds its own
+  /// pressure reaction, see DivergenceFreeSolver.cpp).
   void gatherReactions(const BoundaryView& view, std::size_t count, NeighborList& transpose,
-                       std::vector<Vec3>& out) const;
-  void computeBodyForces();
+                       std::vector<Vec3>& out, bool pressureTerms) const;
+  void computeBodyForces(bool pressureTerms = true);
 
   void updateNeighbors();
   void computeDensity();
   void computePressure();
-  void computeAccelerations();
-  void computeBoundaryForces();
+  /// pressureTerms false: gravity and viscosity only (DFSPH's non-pressure
+  /// accelerations).
+  void computeAccelerations(bool pressureTerms = true);
+  void computeBoundaryForces(bool pressureTerms = true);
   Real chooseTimeStep() const;
+
+  // DFSPH (DivergenceFreeSolver.cpp).
+  std::optional<GuardViolation> stepDivergenceFree();
+  void computeDfsphFactors();
+  /// Jacobi iterations that remove the velocity divergence (`dt` of the last
+  /// step) or the predicted compression (`dt` of this one) with pressure
+  /// impulses; return the iterations and the mean error reached.
+  std::pair<int, double> correctDivergence(Real dt);
+  std::pair<int, double> correctDensity(Real dt);
+  /// v_i -= sum_j m (s_i / rho_i + s_j / rho_j) grad W_ij
+  ///        + sum_b rho0 psi_b (s_i / rho_i) grad W_ib; adds s to `total`.
+  void applyPressureImpulse(FieldId<Real> s, FieldId<Real> total);
+  /// Adds the pressure impulses' reaction (over dt) to the friction already in `out`.
+  void addDfsphPressureReactions(const BoundaryView& view, const NeighborList& transpose, Real dt,
+                                 std::vector<Vec3>& out) const;
+  Real chooseDfsphTimeStep() const;
   void integrate(Real dt);
   void removeSpilled();
 
@@ -148,6 +180,11 @@ class Simulation {
   ParticleStore m_fluid;
   FieldId<Vec3> m_position, m_velocity, m_acceleration;
   FieldId<Real> m_density, m_pressure;
+  // DFSPH only: alpha_i, this iteration's s_i, and the step's summed s_i of
+  // each solve (divergence with last step's dt, density with this one's).
+  FieldId<Real> m_factor, m_impulse, m_densityImpulse, m_divergenceImpulse;
+  SolverStats m_stats;
+  Real m_divergenceDt = 0;  ///< the dt the step's divergence solve used
 
   StaticBoundary m_boundary;
   UniformGrid m_fluidGrid;

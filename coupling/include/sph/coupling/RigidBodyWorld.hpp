@@ -75,6 +75,14 @@ struct RigidBodyDef {
   Vec3 linearVelocity = Vec3::Zero();   ///< [m/s]
   Vec3 angularVelocity = Vec3::Zero();  ///< [rad/s]
   bool dynamic = true;  ///< false: fixed in place (still reports fluid loads)
+  /// Bullet's collision shape is the body grown by this much on every side
+  /// [m] (mass and inertia stay the true shape's). Scenes use dx/2: a body
+  /// then rests dx/2 off a wall or another body, so that a fluid layer
+  /// trapped between them keeps 3/4 dx from both particle layers. SPH at one
+  /// layer cannot drain such a film; without the margin the body squeezes it
+  /// through the wall (measured: a box of density ratio 2 pushed a particle
+  /// through the floor at dx = 0.04 m).
+  Real contactMargin = 0;
   Real friction = Real(0.5);     ///< Bullet contact friction
   Real restitution = Real(0.1);  ///< Bullet contact restitution
 };

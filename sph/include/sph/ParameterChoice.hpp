@@ -1,0 +1,67 @@
+#pragma once
+/// Automatic choice of the parameters the paper leaves to hand tuning.
+///
+/// From the particle spacing dx, the scene's characteristic height H and
+/// speed U (default sqrt(2 g H), the free-fall speed from H), and a target
+/// density error delta (default 1 %):
+///
+///   speed of sound   c0 = max(U, sqrt(g H)) / sqrt(delta)
+///                    WCSPH's relative compression is ~ (U / c0)^2 in a flow
+///                    and g H / c0^2 under a hydrostatic column (Monaghan
+///                    1994; the linearised Tait law), so c0 bounds both by delta
+///   stiffness k      c0^2 (classic p = k (rho - rho0): the same compression)
+///   viscosity        nu = alpha h c0 / 10 with alpha = 0.1 (Monaghan's
+///                    artificial viscosity as a Laplacian viscosity, h = r_c/2);
+///                    DFSPH, which has no c0, takes the nu of a c0 = 10 U fluid
+///   time step        CFL 0.4 on h / (c0 + v) (WCSPH) or h / v (DFSPH),
+///                    0.25 sqrt(h / a), 0.125 h^2 / nu, at most 5 ms
+///   DFSPH tolerances density min(1e-4, delta / 100), divergence ten times that
+///
+/// Overrides: a sound speed, stiffness or CFL factor set by hand is kept, and
+/// warnings() says, once and in one line each, when it implies a density
+/// error above the target or a time step beyond the stability limit, with the
+/// value that would be safe.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/FluidParameters.hpp"
+
+namespace sph {
+
+struct FlowScales {
+  Real particleSpacing = Real(0.02);      ///< dx [m]
+  Real height = Real(0.5);                ///< H [m]
+  std::optional<Real> speed;              ///< U [m/s]; default sqrt(2 g H)
+  Real targetDensityError = Real(0.01);   ///< delta
+  Real gravity = Real(9.81);              ///< |g| [m/s^2]
+  Real speedValue() const;
+};
+
+/// What a user set by hand (unset: chosen).
+struct ParameterOverrides {
+  std::optional<Real> soundSpeed;   ///< c0 [m/s]
+  std::optional<Real> viscosity;    ///< nu [m^2/s]
+  std::optional<Real> alpha;        ///< artificial viscosity alpha
+  std::optional<Real> cfl;          ///< CFL factor
+};
+
+struct ParameterChoice {
+  FluidParameters parameters;       ///< with eos, viscosity, time step, DFSPH tolerances set
+  std::vector<std::string> warnings;  ///< one line each
+  Real soundSpeed = 0, stiffness = 0, alpha = 0;
+  /// One line, for the start of a run.
+  std::string summary() const;
+};
+
+/// The largest CFL factors that stay stable (warned above).
+inline constexpr Real kStableWcsphCfl = Real(0.4);
+inline constexpr Real kStableDfsphCfl = Real(0.6);
+
+/// `base` supplies dx-independent settings (rest density, kernel, gravity,
+/// solver); its dx, eos, viscosity, time step and DFSPH tolerances are chosen.
+ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, PressureSolver solver,
+                                 const ParameterOverrides& overrides = {}, FluidParameters base = {});
+
+}  // namespace sph
