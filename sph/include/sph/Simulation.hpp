@@ -105,6 +105,13 @@ class Simulation {
   std::span<const Vec3> boundaryForces() const { return m_boundaryForces; }
   std::uint64_t boundaryForcesStep() const { return m_boundaryForcesStep; }
 
+  // --- passes, public for benchmarks (bench/): step() runs them in this
+  // order; calling one alone only makes sense for timing it. ---
+  void updateNeighbors();
+  void computeDensity();
+  void computePressure();
+  void computeAccelerations();
+
  private:
   /// a^r = strength * weight(r) * x_ib with weight = (1 - r/range)^2 / r.
   struct WallRepulsion {
@@ -130,10 +137,6 @@ class Simulation {
                        std::vector<Vec3>& out) const;
   void computeBodyForces();
 
-  void updateNeighbors();
-  void computeDensity();
-  void computePressure();
-  void computeAccelerations();
   void computeBoundaryForces();
   Real chooseTimeStep() const;
   void integrate(Real dt);

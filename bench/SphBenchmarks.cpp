@@ -1,0 +1,260 @@
+// Micro-benchmarks of the WCSPH step and its passes (issue 6, run time
+// against error).
+//
+// Scene: still water, a cube of fluid particles at dx = 0.02 m in an open tank
+// (scenes/common/HydrostaticTank), 22^3 = 10,648 ("10k") or 46^3 = 97,336
+// ("100k") particles, each on 1 and 2 threads (sph::Executor). Every tank is
+// built once per (size, threads, benchmark family) and warmed up by a few
+// steps, so the passes see a state in mid-run; the pass benchmarks leave the
+// step count alone, so their updateNeighbors() never re-sorts in z-order.
+//
+// Throughput is reported as items per second = particle updates per second
+// (fluid particles times calls). The step benchmark also reports each
+// phase's wall time per step (Simulation::profile()) and the neighbour
+// search's share of the step. Time is wall-clock time (UseRealTime): the
+// passes run on OpenMP threads.
+//
+//   build-bench/bench/sph_bench --benchmark_filter=Step --benchmark_repetitions=5
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "FloatingBox.hpp"
+#include "HydrostaticTank.hpp"
+#include "sph/NeighborList.hpp"
+#include "sph/PhaseProfile.hpp"
+#include "sph/UniformGrid.hpp"
+#include "sph/ZOrder.hpp"
+
+namespace {
+
+using namespace sph;
+
+constexpr Real kDx = Real(0.02);
+constexpr int kWarmupSteps = 10;  // leaves stepCount() % reorderInterval != 0
+
+/// Particles along each edge of the still-water cube for a size label.
+int particlesAcrossFor(int size) { return size >= 50000 ? 46 : 22; }
+
+enum class Family { Passes, Step };
+
+scenes::HydrostaticTank& stillWater(int size, int threads, Family family) {
+  static std::map<std::tuple<int, int, Family>, std::unique_ptr<scenes::HydrostaticTank>> cache;
+  auto& slot = cache[{size, threads, family}];
+  if (!slot) {
+    scenes::HydrostaticTankDef def = scenes::defaultHydrostaticTankDef();
+    def.particleSpacing = kDx;
+    def.tankWidth = kDx * Real(particlesAcrossFor(size));
+    def.waterDepth = def.tankWidth;
+    def.threads = threads;
+    slot = std::make_unique<scenes::HydrostaticTank>(scenes::buildHydrostaticTank(def));
+    for (int s = 0; s < kWarmupSteps; ++s)
+      if (slot->simulation.step()) throw std::runtime_error("benchmark tank blew up during warm-up");
+    slot->simulation.updateNeighbors();  // lists for the current positions
+  }
+  return *slot;
+}
+
+void setCommonCounters(benchmark::State& state, const Simulation& sim) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(sim.fluidCount()));
+  state.counters["particles"] = static_cast<double>(sim.fluidCount());
+  state.counters["threads"] = sim.executor().threads();
+}
+
+int sizeArg(const benchmark::State& state) { return static_cast<int>(state.range(0)); }
+int threadsArg(const benchmark::State& state) { return static_cast<int>(state.range(1)); }
+
+// --- neighbour search ---------------------------------------------------
+
+void BM_ZOrderPermutation(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  const Real cellSize = gridCellSizeFor(sim.parameters().supportRadius());
+  for (auto _ : state) benchmark::DoNotOptimize(zOrderPermutation(sim.positions(), cellSize));
+  setCommonCounters(state, sim);
+}
+
+void BM_GridBuild(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  const Real cellSize = gridCellSizeFor(sim.parameters().supportRadius());
+  UniformGrid grid;
+  for (auto _ : state) {
+    grid.build(sim.positions(), cellSize);
+    benchmark::ClobberMemory();
+  }
+  setCommonCounters(state, sim);
+}
+
+/// The fluid -> fluid list query on a grid built once.
+void BM_NeighborListFluid(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  const Real radius = sim.parameters().supportRadius();
+  UniformGrid grid;
+  grid.build(sim.positions(), gridCellSizeFor(radius));
+  NeighborList list;
+  for (auto _ : state) {
+    buildNeighborList(sim.positions(), sim.positions(), grid, radius, true, sim.executor(), list);
+    benchmark::ClobberMemory();
+  }
+  setCommonCounters(state, sim);
+  state.counters["pairs_per_particle"] = double(list.pairCount()) / double(sim.fluidCount());
+}
+
+/// The fluid -> static boundary list query (the boundary grid is built once
+/// by the simulation).
+void BM_NeighborListBoundary(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  const Real radius = sim.parameters().supportRadius();
+  NeighborList list;
+  for (auto _ : state) {
+    buildNeighborList(sim.positions(), sim.boundary().positions(), sim.boundary().grid(), radius, false, sim.executor(),
+                      list);
+    benchmark::ClobberMemory();
+  }
+  setCommonCounters(state, sim);
+  state.counters["pairs_per_particle"] = double(list.pairCount()) / double(sim.fluidCount());
+}
+
+/// The whole neighbour phase of a step without the z-order sort: grid build,
+/// fluid and boundary lists.
+void BM_UpdateNeighbors(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  for (auto _ : state) sim.updateNeighbors();
+  setCommonCounters(state, sim);
+}
+
+// --- fluid passes -------------------------------------------------------
+
+void BM_Density(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  for (auto _ : state) {
+    sim.computeDensity();
+    benchmark::ClobberMemory();
+  }
+  setCommonCounters(state, sim);
+}
+
+void BM_Pressure(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  for (auto _ : state) {
+    sim.computePressure();
+    benchmark::ClobberMemory();
+  }
+  setCommonCounters(state, sim);
+}
+
+void BM_Forces(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  for (auto _ : state) {
+    sim.computeAccelerations();
+    benchmark::ClobberMemory();
+  }
+  setCommonCounters(state, sim);
+}
+
+// --- whole steps --------------------------------------------------------
+
+void addPhaseCounters(benchmark::State& state, const PhaseProfile& before, const PhaseProfile& after) {
+  const double steps = static_cast<double>(state.iterations());
+  for (std::size_t k = 0; k < kPhaseNames.size(); ++k)
+    state.counters[std::string(kPhaseNames[k]) + "_ms"] = (after.seconds[k] - before.seconds[k]) * 1e3 / steps;
+  const double total = after.total() - before.total();
+  if (total > 0)
+    state.counters["neighbor_share"] =
+        (after[Phase::NeighborSearch] - before[Phase::NeighborSearch]) / total;
+}
+
+/// One WCSPH step (Simulation::step). Run with an iteration count that is a
+/// multiple of the reorder interval (25), so the z-order sort is amortised.
+void BM_Step(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Step).simulation;
+  const PhaseProfile before = sim.profile();
+  for (auto _ : state)
+    if (sim.step()) state.SkipWithError("the still-water tank blew up");
+  addPhaseCounters(state, before, sim.profile());
+  setCommonCounters(state, sim);
+}
+
+/// A coupled step with one floating box (scenes/common/FloatingBox): the
+/// share of the step spent in the exchange with Bullet (wrench, Bullet step,
+/// pushing the body state) and in gathering the body's reactions.
+void BM_CoupledStep(benchmark::State& state) {
+  static std::map<int, std::unique_ptr<scenes::FloatingBox>> cache;
+  const int threads = threadsArg(state);
+  auto& scene = cache[threads];
+  if (!scene) {
+    scenes::FloatingBoxDef def;
+    def.particleSpacing = kDx;
+    def.tank = Vec3(0.6, 0.6, 0.5);
+    def.waterDepth = Real(0.3);
+    def.boxSize = Vec3(0.2, 0.2, 0.06);
+    def.threads = threads;
+    scene = scenes::buildFloatingBox(def);
+    for (int s = 0; s < kWarmupSteps; ++s)
+      if (scene->coupling->step()) throw std::runtime_error("floating box blew up during warm-up");
+  }
+  Simulation& sim = *scene->simulation;
+  const PhaseProfile before = sim.profile();
+  const double exchangeBefore = scene->coupling->couplingSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state)
+    if (scene->coupling->step()) state.SkipWithError("the floating box blew up");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  addPhaseCounters(state, before, sim.profile());
+  state.counters["exchange_share"] = (scene->coupling->couplingSeconds() - exchangeBefore) / wall;
+  state.counters["body_forces_share"] =
+      (sim.profile()[Phase::BoundaryForces] - before[Phase::BoundaryForces]) / wall;
+  state.counters["body_particles"] = static_cast<double>(sim.bodies().size());
+  setCommonCounters(state, sim);
+}
+
+void registerAll() {
+  using Fn = void (*)(benchmark::State&);
+  const std::pair<const char*, Fn> passes[] = {
+      {"ZOrderPermutation", BM_ZOrderPermutation}, {"GridBuild", BM_GridBuild},
+      {"NeighborListFluid", BM_NeighborListFluid}, {"NeighborListBoundary", BM_NeighborListBoundary},
+      {"UpdateNeighbors", BM_UpdateNeighbors},     {"Density", BM_Density},
+      {"Pressure", BM_Pressure},                   {"Forces", BM_Forces},
+  };
+  for (const int size : {10000, 100000})
+    for (const auto& [name, fn] : passes)
+      for (const int threads : {1, 2})
+        benchmark::RegisterBenchmark(name, fn)
+            ->Args({size, threads})
+            ->ArgNames({"n", "threads"})
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(0.3);
+  for (const int size : {10000, 100000})
+    for (const int threads : {1, 2})
+      benchmark::RegisterBenchmark("Step", BM_Step)
+          ->Args({size, threads})
+          ->ArgNames({"n", "threads"})
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(size >= 50000 ? 25 : 100);
+  for (const int threads : {1, 2})
+    benchmark::RegisterBenchmark("CoupledStep", BM_CoupledStep)
+        ->Args({10000, threads})
+        ->ArgNames({"n", "threads"})
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(50);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
