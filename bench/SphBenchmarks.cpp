@@ -84,6 +84,7 @@ void BM_GridBuild(benchmark::State& state) {
   Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
   const Real cellSize = gridCellSizeFor(sim.parameters().supportRadius());
   UniformGrid grid;
+  grid.build(sim.positions(), cellSize);  // as in a simulation, the grid keeps its capacity
   for (auto _ : state) {
     grid.build(sim.positions(), cellSize);
     benchmark::ClobberMemory();
@@ -97,7 +98,8 @@ void BM_NeighborListFluid(benchmark::State& state) {
   const Real radius = sim.parameters().supportRadius();
   UniformGrid grid;
   grid.build(sim.positions(), gridCellSizeFor(radius));
-  NeighborList list;
+  NeighborList list;  // one build first: the simulation keeps its lists' capacity between steps
+  buildNeighborList(sim.positions(), sim.positions(), grid, radius, true, sim.executor(), list);
   for (auto _ : state) {
     buildNeighborList(sim.positions(), sim.positions(), grid, radius, true, sim.executor(), list);
     benchmark::ClobberMemory();
@@ -112,9 +114,13 @@ void BM_NeighborListBoundary(benchmark::State& state) {
   Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
   const Real radius = sim.parameters().supportRadius();
   NeighborList list;
-  for (auto _ : state) {
+  auto build = [&] {
     buildNeighborList(sim.positions(), sim.boundary().positions(), sim.boundary().grid(), radius, false, sim.executor(),
                       list);
+  };
+  build();  // as above
+  for (auto _ : state) {
+    build();
     benchmark::ClobberMemory();
   }
   setCommonCounters(state, sim);
