@@ -18,3 +18,6 @@ target_compile_features(sph PUBLIC cxx_std_20)
 if(SPH_REAL_DOUBLE)
   target_compile_definitions(sph PUBLIC SPH_REAL_DOUBLE)
 endif()
+# The neighbour search's SIMD and scalar distance tests must round alike
+# (identical lists): no fused multiply-add contraction in either.
+set_source_files_properties(src/NeighborList.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

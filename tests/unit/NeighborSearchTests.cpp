@@ -25,22 +25,36 @@ std::vector<std::vector<std::uint32_t>> bruteForce(const std::vector<Vec3>& quer
 }
 
 void expectSameAsBruteForce(const std::vector<Vec3>& queries, const std::vector<Vec3>& points, Real radius,
-                            bool excludeSelf, int threads) {
+                            bool excludeSelf, int threads, Real cellSize = 0) {
   UniformGrid grid;
-  grid.build(points, gridCellSizeFor(radius));
-  NeighborList list;
-  buildNeighborList(queries, points, grid, radius, excludeSelf, Executor(threads), list);
+  grid.build(points, cellSize > 0 ? cellSize : gridCellSizeFor(radius));
   const auto expected = bruteForce(queries, points, radius, excludeSelf);
-  ASSERT_EQ(list.queryCount(), queries.size());
-  std::size_t pairs = 0;
-  for (std::size_t i = 0; i < queries.size(); ++i) {
-    auto found = std::vector<std::uint32_t>(list.of(i).begin(), list.of(i).end());
-    std::sort(found.begin(), found.end());
-    ASSERT_EQ(found, expected[i]) << "query " << i;
-    pairs += expected[i].size();
+  NeighborList scalar;
+  buildNeighborList(queries, points, grid, radius, excludeSelf, Executor(threads), scalar, NeighborGather::Scalar);
+  for (const NeighborGather gather : {NeighborGather::Scalar, NeighborGather::Fastest}) {
+    SCOPED_TRACE(gather == NeighborGather::Scalar ? "scalar" : "fastest");
+    NeighborList list;
+    buildNeighborList(queries, points, grid, radius, excludeSelf, Executor(threads), list, gather);
+    ASSERT_EQ(list.queryCount(), queries.size());
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      auto found = std::vector<std::uint32_t>(list.of(i).begin(), list.of(i).end());
+      // Each list comes in the grid's visiting order (forEachCandidate()).
+      std::vector<std::uint32_t> visited;
+      grid.forEachCandidate(queries[i], [&](std::uint32_t j) {
+        if (std::find(found.begin(), found.end(), j) != found.end()) visited.push_back(j);
+      });
+      ASSERT_EQ(found, visited) << "query " << i;
+      std::sort(found.begin(), found.end());
+      ASSERT_EQ(found, expected[i]) << "query " << i;
+      pairs += expected[i].size();
+    }
+    EXPECT_EQ(list.pairCount(), pairs);
+    EXPECT_GT(pairs, 0u) << "the point set should have neighbours at all";
+    // The SIMD kernel (where the CPU has one) gives the scalar lists.
+    EXPECT_EQ(list.offsets, scalar.offsets);
+    EXPECT_EQ(list.indices, scalar.indices);
   }
-  EXPECT_EQ(list.pairCount(), pairs);
-  EXPECT_GT(pairs, 0u) << "the point set should have neighbours at all";
 }
 
 std::vector<Vec3> randomPoints(std::size_t n, Real lower, Real upper, unsigned seed) {
@@ -55,6 +69,15 @@ TEST(NeighborSearch, RandomPointsWithNegativeCoordinatesMatchBruteForce) {
   const auto points = randomPoints(3000, Real(-1.3), Real(0.7), 1);
   expectSameAsBruteForce(points, points, Real(0.11), true, 1);
   expectSameAsBruteForce(points, points, Real(0.11), true, 2);
+}
+
+TEST(NeighborSearch, ARadiusWellBelowTheCellSizeMatchesBruteForce) {
+  // The search skips the cells out of reach; with cells four times the
+  // radius most of the 3x3x3 block is.
+  const auto points = randomPoints(4000, Real(-0.6), Real(0.6), 9);
+  expectSameAsBruteForce(points, points, Real(0.05), true, 2, Real(0.2));
+  const auto queries = randomPoints(1000, Real(-0.8), Real(0.8), 10);
+  expectSameAsBruteForce(queries, points, Real(0.05), false, 1, Real(0.2));
 }
 
 TEST(NeighborSearch, ClusteredPointsMatchBruteForce) {
@@ -100,6 +123,23 @@ TEST(NeighborSearch, ListsAreIdenticalForAnyThreadCount) {
   buildNeighborList(points, points, grid, Real(0.1), true, Executor(3), three);
   EXPECT_EQ(one.offsets, three.offsets);
   EXPECT_EQ(one.indices, three.indices);
+}
+
+TEST(NeighborSearch, ListsKeepTheirCapacityAndStayCorrectWhenRebuilt) {
+  // Rebuilding into the same list (as every step does) with fewer and then
+  // more pairs than before must not keep stale entries.
+  const auto dense = randomPoints(3000, Real(-0.5), Real(0.5), 7);
+  const auto sparse = randomPoints(3000, Real(-2), Real(2), 8);
+  NeighborList list;
+  for (const auto* points : {&dense, &sparse, &dense}) {
+    UniformGrid grid;
+    grid.build(*points, gridCellSizeFor(Real(0.1)));
+    buildNeighborList(*points, *points, grid, Real(0.1), true, Executor(2), list);
+    NeighborList fresh;
+    buildNeighborList(*points, *points, grid, Real(0.1), true, Executor(2), fresh);
+    EXPECT_EQ(list.offsets, fresh.offsets);
+    EXPECT_EQ(list.indices, fresh.indices);
+  }
 }
 
 TEST(NeighborSearch, RejectsARadiusLargerThanTheCells) {

@@ -11,7 +11,10 @@
 /// thread count.
 
 #include <cstdint>
+#include <memory>
 #include <span>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "sph/Executor.hpp"
@@ -20,12 +23,37 @@
 
 namespace sph {
 
+/// std::allocator that default-initializes: resize() within the capacity
+/// leaves new elements uninitialized instead of zeroing them, so a list that
+/// is rebuilt every step does not clear megabytes it overwrites anyway.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+using IndexBuffer = std::vector<std::uint32_t, DefaultInitAllocator<std::uint32_t>>;
+
 struct NeighborList {
   std::vector<std::uint32_t> offsets{0};
-  std::vector<std::uint32_t> indices;
-  /// Per-thread gather buffers, kept between builds so that a step does not
-  /// allocate (and first-touch) megabytes of fresh memory.
-  std::vector<std::vector<std::uint32_t>> chunkBuffers;
+  IndexBuffer indices;
+  /// Per-thread gather buffers (threads 1..; thread 0 gathers straight into
+  /// `indices`), kept between builds so that a step does not allocate (and
+  /// first-touch) megabytes of fresh memory.
+  std::vector<IndexBuffer> chunkBuffers;
 
   std::size_t queryCount() const { return offsets.size() - 1; }
   std::size_t pairCount() const { return indices.size(); }
@@ -42,10 +70,21 @@ inline bool withinRadius(const Vec3& xi, const Vec3& xj, Real radius2) { return 
 /// cell coordinates can never push a neighbour two cells away.
 inline Real gridCellSizeFor(Real radius) { return radius * Real(1.0001); }
 
-/// For every query position, the points of `grid` (built over `points`) closer
-/// than `radius`. With `excludeSelf`, queries and points are the same set and
-/// i is not its own neighbour. `out` keeps its capacity between steps.
+/// How buildNeighborList() tests candidates: Fastest uses AVX-512 where the
+/// CPU has it (x86-64, float), Scalar never does. Both give identical lists.
+enum class NeighborGather { Fastest, Scalar };
+
+/// True when NeighborGather::Fastest runs a SIMD kernel on this machine.
+bool neighborGatherHasSimd();
+
+/// For every query position, the points of `grid` (built over `points`, which
+/// must not have moved since) closer than `radius`. With `excludeSelf`,
+/// queries and points are the same set and i is not its own neighbour. `out`
+/// keeps its capacity between steps. The distance test runs on the grid's
+/// copy of the positions, skips the cells out of reach (forEachCandidateRun)
+/// and keeps the candidates in forEachCandidate() order.
 void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> points, const UniformGrid& grid,
-                       Real radius, bool excludeSelf, const Executor& executor, NeighborList& out);
+                       Real radius, bool excludeSelf, const Executor& executor, NeighborList& out,
+                       NeighborGather gather = NeighborGather::Fastest);
 
 }  // namespace sph
