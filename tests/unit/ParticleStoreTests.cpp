@@ -87,6 +87,30 @@ TEST(ParticleStore, ZOrderSortKeepsEveryFieldAndPutsNeighboursClose) {
   EXPECT_LT(meanIndexGap(), 0.25 * before);
 }
 
+TEST(ZOrder, PermutationIsAStableSortByTheMortonCodeOfTheCell) {
+  // Many points per cell (ties) and a domain wide enough that the codes use
+  // several bytes, negative coordinates included.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<Real> coordinate(Real(-3), Real(5));
+  std::vector<Vec3> points(5000);
+  for (auto& p : points) p = Vec3(coordinate(random), coordinate(random), coordinate(random));
+  points[17] = points[4];  // exact duplicates keep their order too
+  const Real cellSize = Real(0.37);
+  Vec3 lower = points[0];
+  for (const auto& p : points) lower = lower.cwiseMin(p);
+  auto code = [&](const Vec3& p) {
+    std::uint32_t c[3];
+    for (int a = 0; a < 3; ++a) c[a] = static_cast<std::uint32_t>((p[a] - lower[a]) * (Real(1) / cellSize));
+    return mortonCode(c[0], c[1], c[2]);
+  };
+  std::vector<std::uint32_t> expected(points.size());
+  std::iota(expected.begin(), expected.end(), 0u);
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return code(points[a]) < code(points[b]); });
+  EXPECT_EQ(zOrderPermutation(points, cellSize), expected);
+  EXPECT_EQ(zOrderPermutation(std::vector<Vec3>(3, Vec3::Zero()), cellSize), (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
 TEST(ParticleStore, CompactKeepsTheChosenParticlesInOrder) {
   Filled f = makeStore(100);
   // (std::vector<bool> has no contiguous storage, hence the array)

@@ -14,7 +14,8 @@ namespace sph {
 std::uint64_t mortonCode(std::uint32_t x, std::uint32_t y, std::uint32_t z);
 
 /// Permutation newToOld that sorts `positions` by the Morton code of their
-/// cell of edge `cellSize`; ties keep their order (stable).
+/// cell of edge `cellSize`; ties keep their order (stable). A radix sort over
+/// the code's used bytes.
 std::vector<std::uint32_t> zOrderPermutation(std::span<const Vec3> positions, Real cellSize);
 
 }  // namespace sph
