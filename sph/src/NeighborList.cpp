@@ -176,12 +176,21 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
   if (chunkBase.back() > 0xffffffffull) throw std::runtime_error("buildNeighborList: too many pairs");
   out.indices.resize(chunkBase.back());
   if (chunks == 1) return;
+  // Every thread copies an equal share of what lies in the buffers (chunks
+  // 1.., at out.indices[chunkBase[1] ..]), and fixes its own chunk's offsets.
+  const std::size_t toCopy = chunkBase.back() - chunkBase[1];
   executor.forEachChunk(n, [&](int chunk, std::size_t begin, std::size_t end) {
-    if (chunk == 0) return;
     const auto base = static_cast<std::uint32_t>(chunkBase[static_cast<std::size_t>(chunk)]);
-    for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += base;
-    const std::size_t count = chunkCount[static_cast<std::size_t>(chunk)];
-    if (count > 0) std::memcpy(out.indices.data() + base, buffers[chunk].data(), count * sizeof(std::uint32_t));
+    if (chunk > 0)
+      for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += base;
+    std::size_t from = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk) / static_cast<std::size_t>(chunks);
+    const std::size_t to = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk + 1) / static_cast<std::size_t>(chunks);
+    for (int c = 1; c < chunks && from < to; ++c) {
+      const std::size_t lo = std::max(from, chunkBase[c]), hi = std::min(to, chunkBase[c + 1]);
+      if (lo >= hi) continue;
+      std::memcpy(out.indices.data() + lo, buffers[c].data() + (lo - chunkBase[c]), (hi - lo) * sizeof(std::uint32_t));
+      from = hi;
+    }
   });
 }
 
