@@ -8,7 +8,7 @@
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SPH_REAL_DOUBLE)
 #include <immintrin.h>
-#define SPH_HAVE_AVX512_GATHER 1
+#define SPH_HAVE_AVX512_GATHER 1  // and AVX2
 #endif
 
 namespace sph {
@@ -117,20 +117,102 @@ __attribute__((target("avx512f,popcnt"))) std::size_t gatherAvx512(std::span<con
   return count;
 }
 
+/// Lane indices of the set bits of each 8-bit mask, in order: the
+/// permutation that packs the kept lanes of an AVX2 register to its front.
+struct PackTable {
+  alignas(32) std::uint32_t lanes[256][8];
+  PackTable() {
+    for (int mask = 0; mask < 256; ++mask) {
+      int n = 0;
+      for (int lane = 0; lane < 8; ++lane)
+        if (mask & (1 << lane)) lanes[mask][n++] = static_cast<std::uint32_t>(lane);
+      while (n < 8) lanes[mask][n++] = 0;
+    }
+  }
+};
+
+/// 8 candidates at a time: distances, mask, pack by a table permutation.
+__attribute__((target("avx2,popcnt"))) std::size_t gatherAvx2(std::span<const Vec3> queries, const UniformGrid& grid,
+                                                              Real radius, std::uint32_t selfMask, std::size_t begin,
+                                                              std::size_t end, IndexBuffer& storage,
+                                                              std::uint32_t* offsets) {
+  static_assert(std::is_same_v<Real, float>);
+  static const PackTable table;
+  const __m256 radius2 = _mm256_set1_ps(radius * radius);
+  const __m256i laneIndex = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const UniformGrid::Sorted points = grid.sorted();
+  std::size_t count = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 xi = queries[i];
+    const __m256i self = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(i) | selfMask));
+    const __m256 qx = _mm256_set1_ps(xi.x()), qy = _mm256_set1_ps(xi.y()), qz = _mm256_set1_ps(xi.z());
+    const Runs runs = candidateRuns(grid, xi, radius);
+    std::uint32_t* out = reserve(storage, count, runs.candidates);
+    for (int r = 0; r < runs.count; ++r) {
+      for (std::uint32_t k = runs.begin[r]; k < runs.end[r]; k += 8) {
+        const auto remaining = static_cast<int>(std::min<std::uint32_t>(runs.end[r] - k, 8));
+        const __m256i lanes = _mm256_cmpgt_epi32(_mm256_set1_epi32(remaining), laneIndex);
+        const __m256 dx = _mm256_sub_ps(qx, _mm256_maskload_ps(points.x + k, lanes));
+        const __m256 dy = _mm256_sub_ps(qy, _mm256_maskload_ps(points.y + k, lanes));
+        const __m256 dz = _mm256_sub_ps(qz, _mm256_maskload_ps(points.z + k, lanes));
+        const __m256 d2 =
+            _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_add_ps(_mm256_mul_ps(dy, dy), _mm256_mul_ps(dz, dz)));
+        const __m256i j = _mm256_maskload_epi32(reinterpret_cast<const int*>(points.index + k), lanes);
+        const __m256i within = _mm256_and_si256(_mm256_castps_si256(_mm256_cmp_ps(d2, radius2, _CMP_LT_OQ)), lanes);
+        const __m256i keep = _mm256_andnot_si256(_mm256_cmpeq_epi32(j, self), within);
+        const int mask = _mm256_movemask_ps(_mm256_castsi256_ps(keep));
+        const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(table.lanes[mask]));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count), _mm256_permutevar8x32_epi32(j, order));
+        count += static_cast<std::size_t>(_mm_popcnt_u32(static_cast<unsigned>(mask)));
+      }
+    }
+    offsets[i + 1] = static_cast<std::uint32_t>(count);
+  }
+  return count;
+}
+
 bool cpuHasAvx512() {
   static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt");
   return has;
 }
+bool cpuHasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+  return has;
+}
 #endif
+
+enum class Kernel { Scalar, Avx2, Avx512 };
+
+Kernel chooseKernel(NeighborGather gather) {
+#ifdef SPH_HAVE_AVX512_GATHER
+  const bool avx512 = cpuHasAvx512(), avx2 = cpuHasAvx2();
+  switch (gather) {
+    case NeighborGather::Fastest:
+      return avx512 ? Kernel::Avx512 : (avx2 ? Kernel::Avx2 : Kernel::Scalar);
+    case NeighborGather::Avx512:
+      return avx512 ? Kernel::Avx512 : Kernel::Scalar;
+    case NeighborGather::Avx2:
+      return avx2 ? Kernel::Avx2 : Kernel::Scalar;
+    case NeighborGather::Scalar:
+      break;
+  }
+#else
+  (void)gather;
+#endif
+  return Kernel::Scalar;
+}
 
 }  // namespace
 
-bool neighborGatherHasSimd() {
-#ifdef SPH_HAVE_AVX512_GATHER
-  return std::is_same_v<Real, float> && cpuHasAvx512();
-#else
-  return false;
-#endif
+bool neighborGatherAvailable(NeighborGather gather) {
+  switch (gather) {
+    case NeighborGather::Avx512:
+      return chooseKernel(gather) == Kernel::Avx512;
+    case NeighborGather::Avx2:
+      return chooseKernel(gather) == Kernel::Avx2;
+    default:
+      return true;
+  }
 }
 
 void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> points, const UniformGrid& grid,
@@ -143,7 +225,7 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
   out.offsets.resize(n + 1);
   out.offsets[0] = 0;
   const std::uint32_t selfMask = excludeSelf ? 0u : std::numeric_limits<std::uint32_t>::max();
-  const bool simd = gather == NeighborGather::Fastest && neighborGatherHasSimd();
+  const Kernel kernel = chooseKernel(gather);
 
   // Each thread gathers the lists of a contiguous chunk of queries into its
   // own storage: chunk 0 straight into out.indices (no copy on one thread),
@@ -162,12 +244,18 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
     storage.swap(home);
     storage.resize(storage.capacity());  // uninitialized: no cost
     std::size_t count = 0;
+    switch (kernel) {
 #ifdef SPH_HAVE_AVX512_GATHER
-    if (simd)
-      count = gatherAvx512(queries, grid, radius, selfMask, begin, end, storage, out.offsets.data());
-    else
+      case Kernel::Avx512:
+        count = gatherAvx512(queries, grid, radius, selfMask, begin, end, storage, out.offsets.data());
+        break;
+      case Kernel::Avx2:
+        count = gatherAvx2(queries, grid, radius, selfMask, begin, end, storage, out.offsets.data());
+        break;
 #endif
-      count = gatherScalar(queries, grid, radius, selfMask, begin, end, storage, out.offsets.data());
+      default:
+        count = gatherScalar(queries, grid, radius, selfMask, begin, end, storage, out.offsets.data());
+    }
     chunkCount[static_cast<std::size_t>(chunk)] = count;
     storage.swap(home);
   });

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sph/NeighborList.hpp"
@@ -31,8 +32,10 @@ void expectSameAsBruteForce(const std::vector<Vec3>& queries, const std::vector<
   const auto expected = bruteForce(queries, points, radius, excludeSelf);
   NeighborList scalar;
   buildNeighborList(queries, points, grid, radius, excludeSelf, Executor(threads), scalar, NeighborGather::Scalar);
-  for (const NeighborGather gather : {NeighborGather::Scalar, NeighborGather::Fastest}) {
-    SCOPED_TRACE(gather == NeighborGather::Scalar ? "scalar" : "fastest");
+  for (const NeighborGather gather :
+       {NeighborGather::Scalar, NeighborGather::Avx2, NeighborGather::Avx512, NeighborGather::Fastest}) {
+    if (!neighborGatherAvailable(gather)) continue;
+    SCOPED_TRACE("kernel " + std::to_string(static_cast<int>(gather)));
     NeighborList list;
     buildNeighborList(queries, points, grid, radius, excludeSelf, Executor(threads), list, gather);
     ASSERT_EQ(list.queryCount(), queries.size());
@@ -51,7 +54,7 @@ void expectSameAsBruteForce(const std::vector<Vec3>& queries, const std::vector<
     }
     EXPECT_EQ(list.pairCount(), pairs);
     EXPECT_GT(pairs, 0u) << "the point set should have neighbours at all";
-    // The SIMD kernel (where the CPU has one) gives the scalar lists.
+    // The SIMD kernels (where the CPU has them) give the scalar lists.
     EXPECT_EQ(list.offsets, scalar.offsets);
     EXPECT_EQ(list.indices, scalar.indices);
   }

@@ -70,12 +70,14 @@ inline bool withinRadius(const Vec3& xi, const Vec3& xj, Real radius2) { return 
 /// cell coordinates can never push a neighbour two cells away.
 inline Real gridCellSizeFor(Real radius) { return radius * Real(1.0001); }
 
-/// How buildNeighborList() tests candidates: Fastest uses AVX-512 where the
-/// CPU has it (x86-64, float), Scalar never does. Both give identical lists.
-enum class NeighborGather { Fastest, Scalar };
+/// How buildNeighborList() tests candidates: Fastest picks the widest SIMD
+/// kernel the CPU has (x86-64 with float: AVX-512, else AVX2, else scalar);
+/// the others ask for one kernel (falling back to Scalar where it is
+/// missing). All give identical lists.
+enum class NeighborGather { Fastest, Scalar, Avx2, Avx512 };
 
-/// True when NeighborGather::Fastest runs a SIMD kernel on this machine.
-bool neighborGatherHasSimd();
+/// True when buildNeighborList() runs the kernel asked for on this machine.
+bool neighborGatherAvailable(NeighborGather gather);
 
 /// For every query position, the points of `grid` (built over `points`, which
 /// must not have moved since) closer than `radius`. With `excludeSelf`,
