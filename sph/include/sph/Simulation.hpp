@@ -116,6 +116,15 @@ class Simulation {
   std::span<const Vec3> boundaryForces() const { return m_boundaryForces; }
   std::uint64_t boundaryForcesStep() const { return m_boundaryForcesStep; }
 
+  // --- passes, public for benchmarks (bench/): step() runs them in this
+  // order; calling one alone only makes sense for timing it. ---
+  void updateNeighbors();
+  void computeDensity();
+  void computePressure();
+  /// pressureTerms false: gravity and viscosity only (DFSPH's non-pressure
+  /// accelerations).
+  void computeAccelerations(bool pressureTerms = true);
+
  private:
   /// a^r = strength * weight(r) * x_ib with weight = (1 - r/range)^2 / r.
   struct WallRepulsion {
@@ -144,12 +153,6 @@ class Simulation {
                        std::vector<Vec3>& out, bool pressureTerms) const;
   void computeBodyForces(bool pressureTerms = true);
 
-  void updateNeighbors();
-  void computeDensity();
-  void computePressure();
-  /// pressureTerms false: gravity and viscosity only (DFSPH's non-pressure
-  /// accelerations).
-  void computeAccelerations(bool pressureTerms = true);
   void computeBoundaryForces(bool pressureTerms = true);
   Real chooseTimeStep() const;
 
