@@ -23,12 +23,14 @@ sph_test_suite(unit_tests unit
   unit/BoundaryTests.cpp
   unit/OutputTests.cpp
   unit/ConvexHullTests.cpp
+  unit/ParameterChoiceTests.cpp
 )
 target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid
   fluid/HydrostaticTankTests.cpp
   fluid/DamBreakTests.cpp
   fluid/DamBreakOnObstacleTests.cpp
+  fluid/DfsphTests.cpp
 )
 
 sph_test_suite(coupling_tests coupling
@@ -58,6 +60,13 @@ if(SPH_BUILD_SCENES)
     "dam-break-on-obstacle|--obstacle-center|--obstacle-center 3.2 0.5"
     "dam-break-on-obstacle|--probes|--probes /nonexistent.csv"
     "dam-break-on-obstacle|--tank|--tank 1 1"
+    "dam-break-on-obstacle|--obstacle|--obstacle wobbly"
+    "dam-break-on-obstacle|--obstacle-density|--obstacle dynamic --obstacle-density 0"
+    "dam-break-on-obstacle|--obstacle-density|--obstacle dynamic --obstacle-density 30000"
+    "dam-break-on-obstacle|--body-rate|--body-rate -5"
+    "floating-box|--boxes|--boxes 10 --box-size 0.08 0.3 0.1 --dx 0.04"
+    "floating-box|--box-density|--box-density 0"
+    "floating-box|--tilt|--tilt 120"
   )
   set(index 0)
   foreach(case IN LISTS bad_input_cases)

@@ -3,6 +3,7 @@
 array: a quick look at a result without opening ParaView.
 
 usage: tools/render_frame.py FRAME.vtp OUT.png [--array pressure] [--view side|top|iso]
+                             [--boundary boundary.vtp] [--bodies bodies_NNNNNN.vtp]
 Needs Debian's python3-vtk9 (and xvfb-run when there is no display).
 """
 import argparse
@@ -17,6 +18,7 @@ def main():
     parser.add_argument("--array", default="pressure")
     parser.add_argument("--view", default="iso", choices=["side", "top", "iso"])
     parser.add_argument("--boundary", help="boundary.vtp to draw in grey")
+    parser.add_argument("--bodies", help="bodies_NNNNNN.vtp (rigid-body surfaces) to draw in orange")
     args = parser.parse_args()
 
     reader = vtk.vtkXMLPolyDataReader()
@@ -51,6 +53,17 @@ def main():
         wallActor.GetProperty().SetColor(0.6, 0.6, 0.6)
         wallActor.GetProperty().SetOpacity(0.3)
         renderer.AddActor(wallActor)
+    if args.bodies:
+        bodies = vtk.vtkXMLPolyDataReader()
+        bodies.SetFileName(args.bodies)
+        bodies.Update()
+        bodyMapper = vtk.vtkPolyDataMapper()
+        bodyMapper.SetInputData(bodies.GetOutput())
+        bodyMapper.ScalarVisibilityOff()
+        bodyActor = vtk.vtkActor()
+        bodyActor.SetMapper(bodyMapper)
+        bodyActor.GetProperty().SetColor(0.95, 0.55, 0.1)
+        renderer.AddActor(bodyActor)
     bar = vtk.vtkScalarBarActor()
     bar.SetLookupTable(mapper.GetLookupTable())
     bar.SetTitle(args.array)

@@ -49,6 +49,10 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   const Real centreZ = def.boxZ ? *def.boxZ : scene->waterDepth + Real(0.5) * def.boxSize.z() + Real(0.5) * dx;
   require(centreZ > 0 && centreZ < def.tank.z(), "--box-z must lie inside the tank");
   const Real gap = (def.tank.x() - Real(def.boxes) * def.boxSize.x()) / Real(def.boxes + 1);
+  // Bullet keeps bodies dx apart (the contact margin): closer at the start,
+  // it would push them apart at once.
+  require(gap >= dx, "--boxes/--box-size: the boxes would start closer than dx (" + std::to_string(gap) +
+                         " m) to each other or to the walls; use fewer or narrower boxes, or a longer --tank");
   for (int k = 0; k < def.boxes; ++k) {
     coupling::RigidBodyDef body;
     body.shape = coupling::BoxShape{def.boxSize};

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::string probeFile, obstacleMode = "static";
   double obstacleDensity = def.obstacleDensity, bodyRate = 0;
   CLI::App app("dam-break-on-obstacle: SPHERIC Test 2 (Kleefsman et al. 2005), a dam break on a box obstacle, "
-               "compared with the MARIN measurements; --obstacle dynamic makes the box a Bullet body. Solver: wcsph (default) or classic.",
+               "compared with the MARIN measurements; --obstacle dynamic makes the box a Bullet body. Solver: wcsph (default), dfsph or classic (see --solver).",
                "dam-break-on-obstacle");
   addCommonOptions(app, options);
   app.add_option("--tank", tank, "tank inner size LX LY LZ [m]")->expected(3)->check(positive())->capture_default_str();

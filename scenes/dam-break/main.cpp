@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   options.endTime = 0.3;
   double a = def.columnWidth, height = def.columnHeight, length = def.tankLength, width = def.tankWidth;
   CLI::App app("dam-break: collapse of a water column on a dry floor, validated against Martin & Moyce 1952. "
-               "Solver: wcsph (default) or classic.",
+               "Solver: wcsph (default), dfsph or classic (see --solver).",
                "dam-break");
   addCommonOptions(app, options);
   app.add_option("--column-width", a, "water column width a [m]")->check(positive())->capture_default_str();

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   int boxes = 1;
   double bodyRate = 0;
   CLI::App app("floating-box: boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet "
-               "bodies act on each other every step. Solver: wcsph (default) or classic.",
+               "bodies act on each other every step. Solver: wcsph (default), dfsph or classic (see --solver).",
                "floating-box");
   addCommonOptions(app, options);
   app.add_option("--tank", tank, "tank inner size LX LY LZ [m]")->expected(3)->check(positive())->capture_default_str();

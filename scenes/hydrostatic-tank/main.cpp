@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   double soundSpeed = 0, viscosity = -1;
 
   CLI::App app("hydrostatic-tank: still water in an open tank; compares the bottom pressure with rho0*g*depth "
-               "and reports the density error. Solver: wcsph (Tait EOS, default) or classic.",
+               "and reports the density error. Solver: wcsph (Tait EOS, default), dfsph or classic (see --solver).",
                "hydrostatic-tank");
   addCommonOptions(app, options);
   app.add_option("--eos", eosName, "equation of state: tait (= --solver wcsph) or classic (= --solver classic)")

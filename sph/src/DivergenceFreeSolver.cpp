@@ -15,9 +15,11 @@
 // Both solves are Jacobi iterations of the same pressure impulse
 //   v_i -= sum_j m (s_i / rho_i + s_j / rho_j) grad W_ij
 //          + sum_b rho0 psi_b (s_i / rho_i) grad W_ib
-// with s_i = alpha_i e_i / dt (density error e_i >= 0, compression only)
-// or s_i = alpha_i (D rho_i / Dt) (divergence, compression only, and only
-// where the neighbourhood is nearly full: not at the free surface), and
+// with s_i = alpha_i e_i / dt (density error e_i) or s_i = alpha_i (D rho_i /
+// Dt) (divergence, only where the neighbourhood is nearly full: not at the
+// free surface), each clamped so that the step's summed pressure stays >= 0
+// (an over-pushed particle gives pressure back; a free surface never pulls);
+// the errors that decide convergence count compression only; and
 //   alpha_i = rho_i / (|sum_j m grad W_ij + sum_b rho0 psi_b grad W_ib|^2
 //                      + sum_j |m grad W_ij|^2),
 // which makes one impulse remove particle i's own error when its neighbours
@@ -174,6 +176,7 @@ std::pair<int, double> Simulation::correctDensity(Real dt) {
   const auto views = boundaryViews();
   const std::size_t n = m_fluid.size();
   std::vector<Real> error(n, Real(0));
+  const Real omega = settings.relaxation;
 
   // Warm start: the last step's pressure, as an impulse of this dt.
   const Real warm = m_steps > 0 ? settings.warmStart : Real(0);
@@ -190,9 +193,11 @@ std::pair<int, double> Simulation::correctDensity(Real dt) {
         [&](const auto& kernels) {
           m_executor.forEach(n, [&](std::size_t i) {
             const Real predicted = rho[i] + dt * densityRate(i, x, v, m, rho0, m_fluidNeighbors, views, kernels.gradient);
-            const Real e = std::max(predicted - rho0, Real(0));  // compression only: free surfaces may expand
-            error[i] = e;
-            s[i] = alpha[i] * e / dt;
+            const Real e = predicted - rho0;
+            error[i] = std::max(e, Real(0));  // compression only: free surfaces may expand
+            // An expanding particle gives back pressure, but never more than
+            // it has: the pressure stays >= 0 (no tension at free surfaces).
+            s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
           });
         },
         m_kernels);
@@ -219,6 +224,7 @@ std::pair<int, double> Simulation::correctDivergence(Real dt) {
   const auto views = boundaryViews();
   const std::size_t n = m_fluid.size();
   std::vector<Real> error(n, Real(0));
+  const Real omega = settings.relaxation;
   auto full = [&](std::size_t i) {
     std::size_t count = m_fluidNeighbors.of(i).size();
     for (const BoundaryView& view : views)
@@ -239,11 +245,9 @@ std::pair<int, double> Simulation::correctDivergence(Real dt) {
     std::visit(
         [&](const auto& kernels) {
           m_executor.forEach(n, [&](std::size_t i) {
-            const Real rate =
-                full(i) ? std::max(densityRate(i, x, v, m, rho0, m_fluidNeighbors, views, kernels.gradient), Real(0))
-                        : Real(0);
-            error[i] = dt * rate;
-            s[i] = alpha[i] * rate;
+            const Real rate = full(i) ? densityRate(i, x, v, m, rho0, m_fluidNeighbors, views, kernels.gradient) : Real(0);
+            error[i] = dt * std::max(rate, Real(0));
+            s[i] = std::max(omega * alpha[i] * rate, -kappa[i]);  // as in correctDensity: pressure stays >= 0
           });
         },
         m_kernels);

@@ -50,8 +50,9 @@ struct DfsphSettings {
   int minIterations = 2;                  ///< of the density solve
   int maxIterations = 100;                ///< of each solve
   bool divergenceSolve = true;
+  Real relaxation = Real(0.5);            ///< Jacobi relaxation omega, (0, 1]
   Real cfl = Real(0.4);                   ///< dt <= cfl h / v_max, (0, 1]
-  Real warmStart = Real(0.5);             ///< fraction of last step's pressure to start from, [0, 1] (1 is unstable: measured)
+  Real warmStart = Real(1);               ///< fraction of last step's pressure to start from, [0, 1]
 };
 
 struct FluidParameters {

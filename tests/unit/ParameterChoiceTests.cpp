@@ -1,0 +1,59 @@
+// Automatic parameters: the speed of sound follows the target density error,
+// and overrides that break it or the time-step limit are warned about.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sph/ParameterChoice.hpp"
+
+namespace sph {
+namespace {
+
+TEST(ParameterChoice, SoundSpeedKeepsTheCompressionAtTheTarget) {
+  // Given a 0.5 m column (U = sqrt(2 g H)) and a 1 % target
+  FlowScales scales;
+  scales.height = Real(0.5);
+  const ParameterChoice choice = chooseParameters(scales, EosChoice::Tait, PressureSolver::Wcsph);
+  // Then c0 = U / sqrt(delta), so (U / c0)^2 = delta, and k = c0^2
+  const double u = std::sqrt(2 * 9.81 * 0.5);
+  EXPECT_NEAR(choice.soundSpeed, u / 0.1, 1e-3 * u / 0.1);
+  EXPECT_NEAR(soundSpeed(choice.parameters.eos), choice.soundSpeed, 1e-4);
+  EXPECT_NEAR(choice.stiffness, choice.soundSpeed * choice.soundSpeed, 1e-2);
+  EXPECT_TRUE(choice.warnings.empty());
+  // and a ten times smaller target needs sqrt(10) times the speed
+  scales.targetDensityError = Real(0.001);
+  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, PressureSolver::Wcsph).soundSpeed,
+              std::sqrt(10.0) * choice.soundSpeed, 1e-3 * choice.soundSpeed);
+}
+
+TEST(ParameterChoice, ClassicStiffnessGivesTheSameSoundSpeed) {
+  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Classic, PressureSolver::Wcsph);
+  ASSERT_TRUE(std::holds_alternative<ClassicEos>(choice.parameters.eos));
+  EXPECT_NEAR(std::get<ClassicEos>(choice.parameters.eos).stiffness, choice.stiffness, 1e-2);
+}
+
+TEST(ParameterChoice, WarnsOnceWithTheSafeValueWhenAnOverrideBreaksTheTarget) {
+  ParameterOverrides overrides;
+  overrides.soundSpeed = Real(5);  // half the safe value of a 0.5 m column
+  overrides.cfl = Real(0.9);
+  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Tait, PressureSolver::Wcsph, overrides);
+  EXPECT_NEAR(soundSpeed(choice.parameters.eos), 5.0, 1e-6);  // the user's value is kept
+  ASSERT_EQ(choice.warnings.size(), 2u);
+  EXPECT_NE(choice.warnings[0].find("sound speed"), std::string::npos);
+  EXPECT_NE(choice.warnings[0].find("31.3 m/s would be safe"), std::string::npos) << choice.warnings[0];
+  EXPECT_NE(choice.warnings[1].find("0.4 would be safe"), std::string::npos) << choice.warnings[1];
+}
+
+TEST(ParameterChoice, DfsphTolerancesFollowTheTarget) {
+  FlowScales scales;
+  const ParameterChoice dfsph = chooseParameters(scales, EosChoice::Tait, PressureSolver::Dfsph);
+  EXPECT_EQ(dfsph.parameters.solver, PressureSolver::Dfsph);
+  EXPECT_NEAR(dfsph.parameters.dfsph.densityTolerance, 1e-4, 1e-9);
+  scales.targetDensityError = Real(0.001);
+  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, PressureSolver::Dfsph).parameters.dfsph.densityTolerance, 1e-5,
+              1e-10);
+}
+
+}  // namespace
+}  // namespace sph
