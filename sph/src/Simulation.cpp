@@ -220,7 +220,6 @@ void Simulation::computeAccelerations(bool pressureTerms) {
   const Real m = m_mass;
   const Real nu = m_parameters.viscosity;
   const Real nuWall = m_parameters.effectiveWallViscosity();
-  const Real rho0 = m_parameters.restDensity;
   const Vec3 g = m_parameters.gravity;
   const WallRepulsion repulsion = wallRepulsion();
   const auto views = boundaryViews();
@@ -240,7 +239,7 @@ void Simulation::computeAccelerations(bool pressureTerms) {
         const Vec3 rij = xi - x[j];
         const Real r = rij.norm();
         if constexpr (kPressure) pressureSum += pressure.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
-        if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / rho[j]) * (v[j] - vi);
+        if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / (rhoi + rho[j])) * (v[j] - vi);
       }
       Vec3 wallPressureSum = Vec3::Zero();  // sum_b wall(i, p_b) psi_b grad W_ib
       Vec3 wallFriction = Vec3::Zero();     // sum_b psi_b (v_b - v_i) lap W_ib
@@ -262,10 +261,13 @@ void Simulation::computeAccelerations(bool pressureTerms) {
         }
       }
       Vec3 ai = g - pressureSum - wallPressureSum + repulsion.strength * repulsionSum;
-      // eq. (14), a_i = f_i / rho_i with mu = nu rho0: symmetric in i and j,
-      // so fluid-fluid friction conserves momentum (with 1 / rho_j alone it
-      // did not: a box ploughing into a blob lost 1.2 % of the total)
-      if constexpr (kViscous) ai += (nu * m * rho0 / rhoi) * viscositySum + nuWall * wallFriction;
+      // eq. (14) with the pair's mean density (rho_i + rho_j) / 2 for rho_j
+      // (as Monaghan's artificial viscosity): symmetric in i and j, so
+      // fluid-fluid friction conserves momentum (with 1 / rho_j alone it did
+      // not: a box ploughing into a blob lost 1.2 % of the total), and, unlike
+      // Mueller's a_i = f_i / rho_i, not amplified by rho0 / rho_i in thin
+      // spray (that made a splash leak through a wall of the SPHERIC tank)
+      if constexpr (kViscous) ai += (Real(2) * nu * m) * viscositySum + nuWall * wallFriction;
       a[i] = ai;
     });
   };

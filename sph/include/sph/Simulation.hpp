@@ -17,7 +17,7 @@
 /// Forces, as accelerations:
 ///   pressure   Monaghan 1992 (default) or Mueller et al. 2003 eq. 10, see
 ///              PressureForce in FluidParameters.hpp
-///   viscosity  a_i^v = nu rho0 / rho_i sum_j m (v_j - v_i) / rho_j lap W_ij
+///   viscosity  a_i^v = nu sum_j m (v_j - v_i) / rho_ij lap W_ij, rho_ij = (rho_i + rho_j) / 2
 ///                     + nu_wall sum_b psi_b (0 - v_i) lap W_ib (Mueller eq. 14)
 ///   repulsion  a_i^r = sum_b c^2 (1 - r/dx)^2 / (r dx) x_ib,  r = |x_ib| < dx
 /// The boundary terms treat b as a fluid particle of mass rho0 psi_b with the
