@@ -58,10 +58,6 @@ double deterministicMean(const Executor& executor, std::span<const Real> values)
   return sum / double(values.size());
 }
 
-/// A neighbourhood with fewer particles than this (fluid and boundary) lies
-/// at the free surface: no divergence correction there (as the reference
-/// implementation does; about 33 is a full one at r_c = 2 dx).
-constexpr std::size_t kFullNeighbourhood = 20;
 
 }  // namespace
 
@@ -229,7 +225,7 @@ std::pair<int, double> Simulation::correctDivergence(Real dt) {
     std::size_t count = m_fluidNeighbors.of(i).size();
     for (const BoundaryView& view : views)
       if (view.neighbors) count += view.neighbors->of(i).size();
-    return count >= kFullNeighbourhood;
+    return count >= kDfsphFullNeighbourhood;  // as the reference implementation
   };
 
   const Real warm = m_steps > 0 ? m_parameters.dfsph.warmStart : Real(0);

@@ -244,6 +244,7 @@ void Simulation::computeAccelerations(bool pressureTerms) {
       Vec3 wallPressureSum = Vec3::Zero();  // sum_b wall(i, p_b) psi_b grad W_ib
       Vec3 wallFriction = Vec3::Zero();     // sum_b psi_b (v_b - v_i) lap W_ib
       Vec3 repulsionSum = Vec3::Zero();     // sum_b (1 - r/dx)^2 / r x_ib
+      const bool repelled = feelsWallRepulsion(i);
       for (const BoundaryView& view : views) {
         if (!view.neighbors) continue;
         for (const std::uint32_t b : view.neighbors->of(i)) {
@@ -252,8 +253,8 @@ void Simulation::computeAccelerations(bool pressureTerms) {
           if constexpr (kPressure) {
             const Real pb = mirroredPressure(pi, rhoi, g, xi, view.x[b]);
             wallPressureSum += (pressure.wall(pi, rhoi, pb) * view.psi[b]) * gradW.gradient(rib, r);
-            repulsionSum += repulsion.weight(r) * rib;
           }
+          if (repelled) repulsionSum += repulsion.weight(r) * rib;
           if constexpr (kViscous) {
             const Vec3 relative = view.v ? Vec3(view.v[b] - vi) : Vec3(-vi);
             wallFriction += (view.psi[b] * viscW.laplacian(r)) * relative;
@@ -323,8 +324,8 @@ void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, Ne
               if (pressureTerms) {
                 const Real pb = mirroredPressure(p[i], rho[i], g, x[i], view.x[b]);
                 force += (m * pressure.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
-                force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
               }
+              if (feelsWallRepulsion(i)) force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
               if (nuWall > 0) {
                 const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
                 force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;
@@ -349,11 +350,23 @@ void Simulation::computeBodyForces(bool pressureTerms) {
   if (pressureTerms) m_dynamic.sumReactions(m_dynamicForces);
 }
 
+bool Simulation::feelsWallRepulsion(std::size_t i) const {
+  if (m_parameters.solver == PressureSolver::Wcsph) return true;
+  // DFSPH: only where its density constraint cannot act, in spray (a thin
+  // neighbourhood); in the bulk the repulsion would double its pressure (a
+  // floating box then rode on it).
+  std::size_t count = m_fluidNeighbors.of(i).size() + m_boundaryNeighbors.of(i).size();
+  if (!m_dynamic.empty()) count += m_dynamicNeighbors.of(i).size();
+  return count < kDfsphFullNeighbourhood;
+}
+
 Simulation::WallRepulsion Simulation::wallRepulsion() const {
   const Real c = soundSpeed(m_parameters.eos);
-  // DFSPH's pressure keeps every particle at its rest density next to a wall:
-  // no repulsion (its strength would be the EOS's, which DFSPH does not use).
-  const bool on = m_parameters.wallRepulsion && m_parameters.solver == PressureSolver::Wcsph;
+  // DFSPH too, in spray (feelsWallRepulsion): its density constraint cannot
+  // hold a pressureless splash particle either (measured: one crossed the
+  // SPHERIC tank's side wall). The strength comes from the scene's c0, which
+  // DFSPH uses for nothing else.
+  const bool on = m_parameters.wallRepulsion;
   return WallRepulsion{on ? Real(0.25) * c * c / m_parameters.particleSpacing : Real(0),
                        m_parameters.particleSpacing};
 }

@@ -58,6 +58,11 @@
 namespace sph {
 
 /// What DFSPH's solves did in one step (zeros for WCSPH).
+/// Fluid and boundary neighbours below this: a thin neighbourhood, spray or
+/// the free surface (about 33 is a full one at r_c = 2 dx). DFSPH neither
+/// corrects divergence there nor leaves such particles without wall repulsion.
+inline constexpr std::size_t kDfsphFullNeighbourhood = 20;
+
 struct SolverStats {
   int densityIterations = 0;
   int divergenceIterations = 0;
@@ -121,8 +126,8 @@ class Simulation {
   void updateNeighbors();
   void computeDensity();
   void computePressure();
-  /// pressureTerms false: gravity and viscosity only (DFSPH's non-pressure
-  /// accelerations).
+  /// pressureTerms false: gravity, viscosity and wall repulsion only
+  /// (DFSPH's non-pressure accelerations).
   void computeAccelerations(bool pressureTerms = true);
 
  private:
@@ -137,6 +142,7 @@ class Simulation {
     }
   };
   WallRepulsion wallRepulsion() const;
+  bool feelsWallRepulsion(std::size_t i) const;
 
   /// A boundary set as the fluid passes see it; v == nullptr: static.
   struct BoundaryView {
@@ -147,8 +153,8 @@ class Simulation {
   };
   std::array<BoundaryView, 2> boundaryViews() const;  ///< static, dynamic
   /// Reaction on every particle of a boundary set: pressure, repulsion and
-  /// friction, or friction only (pressureTerms false: DFSPH adds its own
-  /// pressure reaction, see DivergenceFreeSolver.cpp).
+  /// friction, or repulsion and friction only (pressureTerms false: DFSPH
+  /// adds its own pressure reaction, see DivergenceFreeSolver.cpp).
   void gatherReactions(const BoundaryView& view, std::size_t count, NeighborList& transpose,
                        std::vector<Vec3>& out, bool pressureTerms) const;
   void computeBodyForces(bool pressureTerms = true);
