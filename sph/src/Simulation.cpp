@@ -244,7 +244,7 @@ void Simulation::computeAccelerations(bool pressureTerms) {
       Vec3 wallPressureSum = Vec3::Zero();  // sum_b wall(i, p_b) psi_b grad W_ib
       Vec3 wallFriction = Vec3::Zero();     // sum_b psi_b (v_b - v_i) lap W_ib
       Vec3 repulsionSum = Vec3::Zero();     // sum_b (1 - r/dx)^2 / r x_ib
-      const bool repelled = feelsWallRepulsion(i);
+      const bool repelledByWalls = feelsWallRepulsion(i, false), repelledByBodies = feelsWallRepulsion(i, true);
       for (const BoundaryView& view : views) {
         if (!view.neighbors) continue;
         for (const std::uint32_t b : view.neighbors->of(i)) {
@@ -254,7 +254,7 @@ void Simulation::computeAccelerations(bool pressureTerms) {
             const Real pb = mirroredPressure(pi, rhoi, g, xi, view.x[b]);
             wallPressureSum += (pressure.wall(pi, rhoi, pb) * view.psi[b]) * gradW.gradient(rib, r);
           }
-          if (repelled) repulsionSum += repulsion.weight(r) * rib;
+          if (view.v ? repelledByBodies : repelledByWalls) repulsionSum += repulsion.weight(r) * rib;
           if constexpr (kViscous) {
             const Vec3 relative = view.v ? Vec3(view.v[b] - vi) : Vec3(-vi);
             wallFriction += (view.psi[b] * viscW.laplacian(r)) * relative;
@@ -325,7 +325,7 @@ void Simulation::gatherReactions(const BoundaryView& view, std::size_t count, Ne
                 const Real pb = mirroredPressure(p[i], rho[i], g, x[i], view.x[b]);
                 force += (m * pressure.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
               }
-              if (feelsWallRepulsion(i)) force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
+              if (feelsWallRepulsion(i, view.v != nullptr)) force -= (m * repulsion.strength * repulsion.weight(r)) * rib;
               if (nuWall > 0) {
                 const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
                 force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;
@@ -350,14 +350,17 @@ void Simulation::computeBodyForces(bool pressureTerms) {
   if (pressureTerms) m_dynamic.sumReactions(m_dynamicForces);
 }
 
-bool Simulation::feelsWallRepulsion(std::size_t i) const {
+bool Simulation::feelsWallRepulsion(std::size_t i, bool fromBody) const {
   if (m_parameters.solver == PressureSolver::Wcsph) return true;
-  // DFSPH: only where its density constraint cannot act, in spray (a thin
-  // neighbourhood); in the bulk the repulsion would double its pressure (a
-  // floating box then rode on it).
+  // DFSPH: only from static walls, and only where its density constraint
+  // cannot act, in spray (a thin neighbourhood). In the bulk the repulsion
+  // would double its pressure (a floating box rode on it at draft -0.001 m);
+  // from bodies, the thin surface layer around a floating box lifted it
+  // (draft 0.034 m against 0.050 m).
+  if (fromBody) return false;
   std::size_t count = m_fluidNeighbors.of(i).size() + m_boundaryNeighbors.of(i).size();
   if (!m_dynamic.empty()) count += m_dynamicNeighbors.of(i).size();
-  return count < kDfsphFullNeighbourhood;
+  return count < kDfsphSprayNeighbourhood;
 }
 
 Simulation::WallRepulsion Simulation::wallRepulsion() const {

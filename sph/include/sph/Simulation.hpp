@@ -58,10 +58,14 @@
 namespace sph {
 
 /// What DFSPH's solves did in one step (zeros for WCSPH).
-/// Fluid and boundary neighbours below this: a thin neighbourhood, spray or
-/// the free surface (about 33 is a full one at r_c = 2 dx). DFSPH neither
-/// corrects divergence there nor leaves such particles without wall repulsion.
+/// Fluid and boundary neighbours below this: a thin neighbourhood, the free
+/// surface (about 33 is a full one at r_c = 2 dx), where DFSPH does not
+/// correct the divergence (as the reference implementation).
 inline constexpr std::size_t kDfsphFullNeighbourhood = 20;
+/// Below this: a droplet, which under DFSPH feels the static walls'
+/// repulsion (with 20, the dam-break front, a thin sheet on the floor, felt
+/// it too and led the experiment by RMS 0.46 a instead of 0.32 a).
+inline constexpr std::size_t kDfsphSprayNeighbourhood = 8;
 
 struct SolverStats {
   int densityIterations = 0;
@@ -142,7 +146,7 @@ class Simulation {
     }
   };
   WallRepulsion wallRepulsion() const;
-  bool feelsWallRepulsion(std::size_t i) const;
+  bool feelsWallRepulsion(std::size_t i, bool fromBody) const;
 
   /// A boundary set as the fluid passes see it; v == nullptr: static.
   struct BoundaryView {
