@@ -27,7 +27,7 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--threads", o.threads, "OpenMP threads, 0 = all cores")->check(CLI::Range(0, 1024))->capture_default_str();
   app.add_option("--max-steps", o.maxSteps, "stop after this many steps (0: no limit)")->capture_default_str();
   app.add_option("--solver", o.solver,
-                 "wcsph (Tait EOS; the default), dfsph (incompressible, Bender & Koschier 2017: 15x lower density "
+                 "wcsph (Tait EOS; the default), dfsph (incompressible, Bender & Koschier 2017: 10x lower density "
                  "error, larger steps; on dam-break-on-obstacle 1.1x faster but with noisier impact pressures, "
                  "see README) or classic (p = k (rho - rho0))")
       ->check(CLI::IsMember({"dfsph", "wcsph", "classic"}))
