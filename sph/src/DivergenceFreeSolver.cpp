@@ -248,9 +248,7 @@ std::pair<int, double> Simulation::correctDivergence(Real dt) {
         },
         m_kernels);
     mean = deterministicMean(m_executor, error) / rho0;
-    if ((iterations >= 1 && mean <= settings.divergenceTolerance) || iterations >= settings.maxIterations ||
-        (iterations == 0 && mean <= settings.divergenceTolerance))
-      break;
+    if (mean <= settings.divergenceTolerance || iterations >= settings.maxIterations) break;
     applyPressureImpulse(m_impulse, m_divergenceImpulse);
   }
   m_executor.forEach(n, [&](std::size_t i) { kappa[i] /= dt; });
@@ -282,33 +280,10 @@ void Simulation::addDfsphPressureReactions(const BoundaryView& view, const Neigh
       m_kernels);
 }
 
-Real Simulation::chooseDfsphTimeStep() const {
-  const auto& limits = m_parameters.timeStep;
-  const Real h = Real(0.5) * m_parameters.supportRadius();
-  const auto v = velocities();
-  const auto a = accelerations();
-  const auto vb = m_dynamic.velocities();
-  const Real vMax = static_cast<Real>(std::sqrt(std::max(
-      m_executor.reduceMax(v.size(), 0.0, [&](std::size_t i) { return v[i].squaredNorm(); }),
-      m_executor.reduceMax(vb.size(), 0.0, [&](std::size_t i) { return vb[i].squaredNorm(); }))));
-  const Real aMax = static_cast<Real>(
-      std::sqrt(m_executor.reduceMax(a.size(), 0.0, [&](std::size_t i) { return a[i].squaredNorm(); })));
-  Real dt = limits.maxTimeStep;
-  if (vMax > 0) dt = std::min(dt, m_parameters.dfsph.cfl * h / vMax);
-  if (aMax > 0) dt = std::min(dt, limits.force * std::sqrt(h / aMax));
-  const Real nuMax = std::max(m_parameters.viscosity, m_parameters.effectiveWallViscosity());
-  if (nuMax > 0) dt = std::min(dt, limits.viscous * h * h / nuMax);
-  return dt;
-}
-
 std::optional<GuardViolation> Simulation::stepDivergenceFree() {
   updateNeighbors();
   computeDensity();
-  {
-    ScopedPhaseTimer timer(m_profile, Phase::Guard);
-    if (auto violation = checkDensity(m_guard, m_parameters.restDensity, densities(), m_fluid.ids(), m_executor))
-      return violation;
-  }
+  if (auto violation = guardDensity()) return violation;
   computeDfsphFactors();
   m_stats = SolverStats{};
   m_divergenceDt = m_lastTimeStep;
@@ -321,7 +296,7 @@ std::optional<GuardViolation> Simulation::stepDivergenceFree() {
     std::fill(kappa.begin(), kappa.end(), Real(0));
   }
   computeAccelerations(false);  // gravity and viscosity
-  const Real dt = chooseDfsphTimeStep();
+  const Real dt = chooseTimeStep();
   if (auto violation = checkTimeStep(m_guard, dt)) return violation;
   // Friction reactions, with the velocities the friction saw.
   if (m_recordBoundaryForces) computeBoundaryForces(false);
@@ -361,12 +336,7 @@ std::optional<GuardViolation> Simulation::stepDivergenceFree() {
     const Vec3* v = velocities().data();
     m_executor.forEach(m_fluid.size(), [&](std::size_t i) { x[i] += dt * v[i]; });
   }
-  m_lastTimeStep = dt;
-  m_time += dt;
-  ++m_steps;
-  ScopedPhaseTimer timer(m_profile, Phase::Guard);
-  if (std::isfinite(m_guard.spillHeight)) removeSpilled();
-  return checkKinematics(m_guard, positions(), velocities(), m_fluid.ids(), m_executor);
+  return finishStep(dt);
 }
 
 }  // namespace sph

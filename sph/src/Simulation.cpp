@@ -79,11 +79,7 @@ std::optional<GuardViolation> Simulation::step() {
   if (m_parameters.solver == PressureSolver::Dfsph) return stepDivergenceFree();
   updateNeighbors();
   computeDensity();
-  {
-    ScopedPhaseTimer timer(m_profile, Phase::Guard);
-    if (auto violation = checkDensity(m_guard, m_parameters.restDensity, densities(), m_fluid.ids(), m_executor))
-      return violation;
-  }
+  if (auto violation = guardDensity()) return violation;
   computePressure();
   computeAccelerations();
   if (m_recordBoundaryForces) computeBoundaryForces();
@@ -91,6 +87,15 @@ std::optional<GuardViolation> Simulation::step() {
   const Real dt = chooseTimeStep();
   if (auto violation = checkTimeStep(m_guard, dt)) return violation;
   integrate(dt);
+  return finishStep(dt);
+}
+
+std::optional<GuardViolation> Simulation::guardDensity() {
+  ScopedPhaseTimer timer(m_profile, Phase::Guard);
+  return checkDensity(m_guard, m_parameters.restDensity, densities(), m_fluid.ids(), m_executor);
+}
+
+std::optional<GuardViolation> Simulation::finishStep(Real dt) {
   m_lastTimeStep = dt;
   m_time += dt;
   ++m_steps;
@@ -385,8 +390,12 @@ Real Simulation::chooseTimeStep() const {
       m_executor.reduceMax(vb.size(), 0.0, [&](std::size_t i) { return vb[i].squaredNorm(); }))));
   const Real aMax = static_cast<Real>(
       std::sqrt(m_executor.reduceMax(a.size(), 0.0, [&](std::size_t i) { return a[i].squaredNorm(); })));
+  // WCSPH: acoustic CFL on c + v; DFSPH has no speed of sound: CFL on v.
+  const bool dfsph = m_parameters.solver == PressureSolver::Dfsph;
+  const Real c = dfsph ? Real(0) : soundSpeed(m_parameters.eos);
+  const Real cfl = dfsph ? m_parameters.dfsph.cfl : limits.cfl;
   Real dt = limits.maxTimeStep;
-  dt = std::min(dt, limits.cfl * h / (soundSpeed(m_parameters.eos) + vMax));
+  if (c + vMax > 0) dt = std::min(dt, cfl * h / (c + vMax));
   if (aMax > 0) dt = std::min(dt, limits.force * std::sqrt(h / aMax));
   const Real nuMax = std::max(m_parameters.viscosity, m_parameters.effectiveWallViscosity());
   if (nuMax > 0) dt = std::min(dt, limits.viscous * h * h / nuMax);

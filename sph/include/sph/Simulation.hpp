@@ -165,6 +165,9 @@ class Simulation {
 
   void computeBoundaryForces(bool pressureTerms = true);
   Real chooseTimeStep() const;
+  std::optional<GuardViolation> guardDensity();
+  /// Advances time and the step count, removes spill, checks the kinematics.
+  std::optional<GuardViolation> finishStep(Real dt);
 
   // DFSPH (DivergenceFreeSolver.cpp).
   std::optional<GuardViolation> stepDivergenceFree();
@@ -180,7 +183,7 @@ class Simulation {
   /// Adds the pressure impulses' reaction (over dt) to the friction already in `out`.
   void addDfsphPressureReactions(const BoundaryView& view, const NeighborList& transpose, Real dt,
                                  std::vector<Vec3>& out) const;
-  Real chooseDfsphTimeStep() const;
+
   void integrate(Real dt);
   void removeSpilled();
 
