@@ -5,6 +5,7 @@ add_library(scene_common
   common/DamBreakOnObstacle.cpp
   common/FloatingBox.cpp
   common/HydrostaticTank.cpp
+  common/ParameterFlags.cpp
   common/SceneCommandLine.cpp
   common/SceneRunner.cpp
 )

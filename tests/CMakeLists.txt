@@ -67,6 +67,12 @@ if(SPH_BUILD_SCENES)
     "floating-box|--boxes|--boxes 10 --box-size 0.08 0.3 0.1 --dx 0.04"
     "floating-box|--box-density|--box-density 0"
     "floating-box|--tilt|--tilt 120"
+    "dam-break|--target-density-error|--target-density-error 0"
+    "hydrostatic-tank|--cfl|--cfl 1.5"
+    "dam-break|--stiffness|--stiffness 200"
+    "floating-box|--sound-speed|--sound-speed 20 --stiffness 400 --solver classic"
+    "dam-break-on-obstacle|--density-tolerance|--density-tolerance 1e-4 --solver wcsph"
+    "hydrostatic-tank|--sound-speed|--sound-speed 20 --solver dfsph"
   )
   set(index 0)
   foreach(case IN LISTS bad_input_cases)

@@ -22,7 +22,7 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   require(def.columnHeight >= 2 * dx, "--column-height must be at least 2 dx");
   require(def.tankWidth >= dx, "--tank-width must be at least dx");
   require(def.tankLength > def.columnWidth, "--tank-length must exceed the column width");
-  require(def.soundSpeedFactor > 0, "sound speed factor must be positive");
+  require(def.targetDensityError > 0, "--target-density-error must be positive");
   require(def.artificialViscosity >= 0, "artificial viscosity must not be negative");
 
   const Real a = Real(particlesAcross(def.columnWidth, dx)) * dx;
@@ -31,13 +31,17 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   const Real length = Real(particlesAcross(def.tankLength, dx)) * dx;
   const Real tankHeight = Real(particlesAcross(Real(1.5) * height, dx)) * dx;
 
-  FluidParameters fluid;
-  fluid.particleSpacing = dx;
-  const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * kGravity) * height);
-  fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
-  fluid.solver = def.solver;
-  fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
-  fluid.wallViscosity = def.wallViscosity;
+  FluidParameters base;
+  base.wallViscosity = def.wallViscosity;
+  ParameterOverrides overrides = def.overrides;
+  if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
+  FlowScales scales;
+  scales.particleSpacing = dx;
+  scales.height = height;
+  scales.targetDensityError = def.targetDensityError;
+  ParameterChoice choice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  const FluidParameters& fluid = choice.parameters;
+  const Real c0 = choice.soundSpeed;
 
   const Aabb inner{Vec3::Zero(), Vec3(length, width, tankHeight)};
   const auto water = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(a, width, height)}, dx);
@@ -50,7 +54,8 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   guard.domain = Aabb{inner.lower - Vec3::Constant(margin), inner.upper + Vec3(margin, margin, c0 * c0 / Real(2 * kGravity))};
   guard.spillHeight = inner.upper.z() - margin;  // the rim row of wall particles holds no splash
   guard.maxSpeed = c0;
-  return DamBreak{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), inner, a, height};
+  return DamBreak{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), std::move(choice), inner,
+                  a, height};
 }
 
 std::optional<DamBreakReference> martinMoyceReference(Real columnWidth, Real columnHeight) {

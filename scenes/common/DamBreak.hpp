@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/ParameterChoice.hpp"
 #include "sph/Simulation.hpp"
 
 namespace sph::scenes {
@@ -21,8 +22,12 @@ struct DamBreakDef {
   Real tankWidth = Real(0.02);                ///< across the slice [m]
   EosChoice eos = EosChoice::Tait;
   PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
-  Real soundSpeedFactor = 10;   ///< c0 = factor sqrt(2 g columnHeight)
-  Real artificialViscosity = Real(0.1);  ///< nu = alpha h c0 / 10
+  /// Automatic parameters (H = column height; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
+  /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
+  /// `overrides` replaces any of them.
+  Real targetDensityError = Real(0.01);
+  ParameterOverrides overrides;
+  Real artificialViscosity = Real(0.1);  ///< alpha, unless overrides.alpha
   /// The experiment is two-dimensional: the slice's side walls must not
   /// brake the flow, so walls are free-slip unless this is set [m^2/s].
   Real wallViscosity = 0;
@@ -31,6 +36,7 @@ struct DamBreakDef {
 
 struct DamBreak {
   Simulation simulation;
+  ParameterChoice parameterChoice;
   Aabb tankInner;
   Real columnWidth;  ///< realized a [m]
   Real columnHeight;

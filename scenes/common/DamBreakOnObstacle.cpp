@@ -126,13 +126,18 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
     require((obstacle.lower.array() >= tank.lower.array()).all() && (obstacle.upper.array() <= tank.upper.array()).all(),
             "--obstacle-center/--obstacle-size: the obstacle must lie inside the tank");
 
-  FluidParameters fluid;
-  fluid.particleSpacing = dx;
-  const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * 9.81) * def.column.z());
-  fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
-  fluid.solver = def.solver;
-  fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
-  fluid.wallViscosity = def.wallViscosity;
+  require(def.targetDensityError > 0, "--target-density-error must be positive");
+  FluidParameters base;
+  base.wallViscosity = def.wallViscosity;
+  ParameterOverrides overrides = def.overrides;
+  if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
+  FlowScales scales;
+  scales.particleSpacing = dx;
+  scales.height = def.column.z();
+  scales.targetDensityError = def.targetDensityError;
+  ParameterChoice choice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  const FluidParameters& fluid = choice.parameters;
+  const Real c0 = choice.soundSpeed;
 
   // The column's lattice ends half a spacing from the far end wall.
   const int nx = particlesAcross(def.column.x(), dx);
@@ -152,6 +157,7 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
   require(!def.dynamicObstacle || hasObstacle, "--obstacle dynamic needs an obstacle (--obstacle-size > 0)");
 
   auto scene = std::make_unique<DamBreakOnObstacle>();
+  scene->parameterChoice = choice;
   scene->tankInner = tank;
   scene->obstacle = obstacle;
   scene->hasObstacle = hasObstacle;

@@ -24,6 +24,7 @@
 
 #include "BodyOutput.hpp"
 #include "SceneRunner.hpp"
+#include "sph/ParameterChoice.hpp"
 #include "sph/Simulation.hpp"
 #include "sph/coupling/FluidBodyCoupling.hpp"
 
@@ -47,8 +48,12 @@ struct DamBreakOnObstacleDef {
   Real obstacleDensity = 800;                      ///< [kg/m^3], dynamic obstacle only
   EosChoice eos = EosChoice::Tait;
   PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
-  Real soundSpeedFactor = 10;                      ///< c0 = factor sqrt(2 g column height)
-  Real artificialViscosity = Real(0.1);            ///< nu = alpha h c0 / 10
+  /// Automatic parameters (H = column height; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
+  /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
+  /// `overrides` replaces any of them.
+  Real targetDensityError = Real(0.01);
+  ParameterOverrides overrides;
+  Real artificialViscosity = Real(0.1);  ///< alpha, unless overrides.alpha
   /// Wall friction [m^2/s]. The artificial viscosity is there for stability,
   /// not physics: on the walls it would brake the thin surge front (measured:
   /// with nu on the floor the front reached H2 0.13 s late at dx = 0.55/15).
@@ -67,6 +72,7 @@ std::vector<ProbePoint> readProbeFile(const std::filesystem::path& path);
 
 struct DamBreakOnObstacle {
   std::optional<Simulation> simulation;
+  ParameterChoice parameterChoice;
   Aabb tankInner;
   Aabb obstacle;  ///< where it starts
   bool hasObstacle = false;

@@ -32,13 +32,18 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   scene->waterDepth = Real(layers) * dx;
   scene->tankInner = Aabb{Vec3::Zero(), def.tank};
 
-  FluidParameters fluid;
-  fluid.particleSpacing = dx;
-  const Real c0 = def.soundSpeedFactor * std::sqrt(Real(2 * 9.81) * scene->waterDepth);
-  fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
-  fluid.solver = def.solver;
-  fluid.viscosity = def.artificialViscosity * Real(0.5) * fluid.supportRadius() * c0 / Real(10);
-  fluid.wallViscosity = 0;
+  require(def.targetDensityError > 0, "--target-density-error must be positive");
+  FluidParameters base;
+  base.wallViscosity = 0;
+  ParameterOverrides overrides = def.overrides;
+  if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
+  FlowScales scales;
+  scales.particleSpacing = dx;
+  scales.height = scene->waterDepth;
+  scales.targetDensityError = def.targetDensityError;
+  scene->parameterChoice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  FluidParameters& fluid = scene->parameterChoice.parameters;
+  const Real c0 = scene->parameterChoice.soundSpeed;
   require(def.timeStepScale > 0 && def.timeStepScale * fluid.timeStep.cfl <= 1 && def.timeStepScale * fluid.timeStep.force <= 1,
           "time-step scale must lie in (0, " + std::to_string(1 / fluid.timeStep.cfl) + "]");
   fluid.timeStep.cfl *= def.timeStepScale;

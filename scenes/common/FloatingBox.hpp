@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "sph/ParameterChoice.hpp"
 #include "sph/Simulation.hpp"
 #include "sph/coupling/FluidBodyCoupling.hpp"
 #include "sph/coupling/RigidBodyWorld.hpp"
@@ -23,14 +24,19 @@ struct FloatingBoxDef {
   int boxes = 1;                            ///< several, side by side along x
   EosChoice eos = EosChoice::Tait;
   PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
-  Real soundSpeedFactor = 10;               ///< c0 = factor sqrt(2 g depth)
-  Real artificialViscosity = Real(0.5);     ///< nu = alpha h c0 / 10; damps the heave
+  /// Automatic parameters (H = water depth; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
+  /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
+  /// `overrides` replaces any of them.
+  Real targetDensityError = Real(0.01);
+  ParameterOverrides overrides;
+  Real artificialViscosity = Real(0.5);     ///< alpha, unless overrides.alpha; damps the heave
   Real timeStepScale = 1;                   ///< scales the CFL and force time-step factors
   bool fixedBoxes = false;                  ///< hold the boxes in place (load measurement)
   int threads = 0;
 };
 
 struct FloatingBox {
+  ParameterChoice parameterChoice;
   std::unique_ptr<coupling::RigidBodyWorld> world;
   std::optional<Simulation> simulation;
   std::unique_ptr<coupling::FluidBodyCoupling> coupling;

@@ -22,10 +22,10 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   require(def.tankWidth > 0, "tank width must be positive");
   require(def.waterDepth >= 4 * def.particleSpacing, "depth must be at least 4 dx");
   require(def.tankWidth >= 4 * def.particleSpacing, "tank width must be at least 4 dx");
-  require(def.soundSpeedFactor > 0, "sound speed factor must be positive");
-  require(!def.soundSpeed || *def.soundSpeed > 0, "sound speed must be positive");
-  require(def.artificialViscosity >= 0, "artificial viscosity must not be negative");
-  require(!def.viscosity || *def.viscosity >= 0, "viscosity must not be negative");
+  require(def.targetDensityError > 0, "--target-density-error must be positive");
+  require(!def.overrides.soundSpeed || *def.overrides.soundSpeed > 0, "sound speed must be positive");
+  require(!def.artificialViscosity || *def.artificialViscosity >= 0, "artificial viscosity must not be negative");
+  require(!def.overrides.viscosity || *def.overrides.viscosity >= 0, "viscosity must not be negative");
 
   const Real dx = def.particleSpacing;
   const int layers = particlesAcross(def.waterDepth, dx);
@@ -34,15 +34,19 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   const Real width = Real(across) * dx;
   const Real tankHeight = depth + std::max(Real(4) * dx, Real(0.25) * depth);
 
-  FluidParameters fluid;
-  fluid.particleSpacing = dx;
-  fluid.kernel = def.kernel;
-  const Real g = -fluid.gravity.z();
-  const Real c0 = def.soundSpeed ? *def.soundSpeed : def.soundSpeedFactor * std::sqrt(Real(2) * g * depth);
-  fluid.eos = makeEquationOfState(def.eos, fluid.restDensity, c0);
-  fluid.solver = def.solver;
-  const Real h = Real(0.5) * fluid.supportRadius();
-  fluid.viscosity = def.viscosity ? *def.viscosity : def.artificialViscosity * h * c0 / Real(10);
+  FluidParameters base;
+  base.kernel = def.kernel;
+  ParameterOverrides overrides = def.overrides;
+  if (!overrides.alpha)
+    overrides.alpha = def.artificialViscosity ? *def.artificialViscosity
+                                              : Real(def.solver == PressureSolver::Dfsph ? 0.1 : 1.0);
+  FlowScales scales;
+  scales.particleSpacing = dx;
+  scales.height = depth;
+  scales.targetDensityError = def.targetDensityError;
+  ParameterChoice choice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  const FluidParameters& fluid = choice.parameters;
+  const Real c0 = choice.soundSpeed;
 
   const Aabb inner{Vec3::Zero(), Vec3(width, width, tankHeight)};
   const auto water = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(width, width, depth)}, dx);
@@ -57,7 +61,7 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
 
   Executor executor(def.threads);
   return HydrostaticTank{Simulation(fluid, water, std::move(boundary), guard, executor), inner, depth, c0,
-                         wallObject};
+                         std::move(choice), wallObject};
 }
 
 HydrostaticSample measureHydrostatics(const HydrostaticTank& tank) {

@@ -10,6 +10,7 @@
 
 #include "SceneRunner.hpp"
 #include "sph/FluidDiagnostics.hpp"
+#include "sph/ParameterChoice.hpp"
 #include "sph/Simulation.hpp"
 
 namespace sph::scenes {
@@ -21,18 +22,21 @@ struct HydrostaticTankDef {
   EosChoice eos = EosChoice::Tait;
   PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
   KernelChoice kernel = KernelChoice::CubicSpline;
-  /// Speed of sound c0 = factor * sqrt(2 g H) [m/s] unless soundSpeed is given;
-  /// 10 keeps the density error near 1 % (Monaghan 1994).
-  Real soundSpeedFactor = 10;
-  std::optional<Real> soundSpeed;
+  /// Automatic parameters (H = water depth; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
+  /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
+  /// `overrides` replaces any of them.
+  Real targetDensityError = Real(0.01);
+  ParameterOverrides overrides;
   /// Viscosity nu = alpha h c0 / 10 [m^2/s] (Monaghan's artificial viscosity
-  /// as a kinematic viscosity, Monaghan 2005, Rep. Prog. Phys. 68:1703) unless
-  /// viscosity is given. Still water has no flow to spoil, so the tank damps
-  /// hard: alpha = 1 settles the column's acoustic waves in ~0.3 s, while
-  /// alpha = 0.1 still leaves +-7 % pressure oscillations after 1.5 s (measured
-  /// at dx = 0.02 m). The hydrostatic state itself does not depend on nu.
-  Real artificialViscosity = Real(1);
-  std::optional<Real> viscosity;
+  /// as a kinematic viscosity, Monaghan 2005, Rep. Prog. Phys. 68:1703).
+  /// Still water has no flow to spoil, so WCSPH damps hard: alpha = 1 settles
+  /// the column's acoustic waves in ~0.3 s, while alpha = 0.1 still leaves
+  /// +-7 % pressure oscillations after 1.5 s (measured at dx = 0.02 m).
+  /// DFSPH has no acoustic waves; there alpha = 1 makes the wall friction
+  /// carry 2-10 % of the weight (the walls brake each step's gravity velocity
+  /// before the solver cancels it), so it takes 0.1. Unset: 1 (WCSPH,
+  /// classic) or 0.1 (DFSPH).
+  std::optional<Real> artificialViscosity;
   int threads = 1;  ///< OpenMP threads, 0 = all
 };
 
@@ -43,6 +47,7 @@ struct HydrostaticTank {
   Aabb tankInner;          ///< the water's container [m], floor at z = 0
   Real waterDepth;         ///< realized depth H = layers * dx [m]
   Real soundSpeed;         ///< c0 [m/s]
+  ParameterChoice parameterChoice;
   std::uint32_t wallObject;
 };
 

@@ -32,6 +32,7 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
                  "see README) or classic (p = k (rho - rho0))")
       ->check(CLI::IsMember({"dfsph", "wcsph", "classic"}))
       ->capture_default_str();
+  addParameterOptions(app, o.parameters);
 }
 
 EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Classic : EosChoice::Tait; }

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "ParameterFlags.hpp"
 #include "sph/FluidDiagnostics.hpp"
 #include "sph/FluidSampler.hpp"
 #include "sph/Simulation.hpp"
@@ -35,6 +36,7 @@ struct CommonOptions {
   int threads = 0;                ///< --threads, 0 = all cores
   std::uint64_t maxSteps = 0;     ///< --max-steps, 0 = no limit
   std::string solver = "wcsph";   ///< --solver dfsph|wcsph|classic
+  ParameterFlags parameters;      ///< --target-density-error, --sound-speed, --cfl, ...
 };
 
 void addCommonOptions(CLI::App& app, CommonOptions& options);

@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
       ->check(positive());
   app.add_option("--probes", probeFile, "CSV name,kind,x,y,z (kind height|pressure) replacing H1-H4, P1-P8");
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
+  if (const std::string problem = checkParameterFlags(options.parameters, options.solver); !problem.empty())
+    return reportBadInput("dam-break-on-obstacle", problem);
+  def.targetDensityError = Real(options.parameters.targetDensityError);
+  def.overrides = options.parameters.overrides();
 
   def.particleSpacing = Real(options.particleSpacing);
   def.tank = toVec3(tank);
@@ -98,10 +102,11 @@ int main(int argc, char** argv) {
               "nu %.3g m^2/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), double(def.particleSpacing),
               double(soundSpeed(sim.parameters().eos)), double(sim.parameters().viscosity), sim.executor().threads());
+  printParameterChoice("dam-break-on-obstacle", scene->parameterChoice);
   const SceneReport report = runner->run();
   if (bodyOutput) bodyOutput->flush();
   const nlohmann::json validation = compareWithKleefsman2005(*scene, report);
-  runner->writeSummary({{"validation", validation}}, report);
+  runner->writeSummary({{"parameter_choice", parameterChoiceJson(scene->parameterChoice)}, {"validation", validation}}, report);
   if (report.failure)
     return reportBlowUp("dam-break-on-obstacle", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::string heights;

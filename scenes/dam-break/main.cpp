@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_option("--alpha", alpha, "artificial viscosity alpha: nu = alpha h c0 / 10")->check(nonNegative())->capture_default_str();
   app.add_option("--tank-width", width, "tank width across the slice [m]")->check(positive())->capture_default_str();
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
+  if (const std::string problem = checkParameterFlags(options.parameters, options.solver); !problem.empty())
+    return reportBadInput("dam-break", problem);
+  def.targetDensityError = Real(options.parameters.targetDensityError);
+  def.overrides = options.parameters.overrides();
 
   def.particleSpacing = Real(options.particleSpacing);
   def.columnWidth = Real(a);
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
   std::printf("dam-break: %zu fluid particles, %zu boundary particles, a = %.4g m, c0 %.3g m/s, nu %.3g m^2/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), double(scene->columnWidth), double(soundSpeed(sim.parameters().eos)),
               double(sim.parameters().viscosity), sim.executor().threads());
+  printParameterChoice("dam-break", scene->parameterChoice);
   const SceneReport report = runner->run();
 
   nlohmann::json validation;
@@ -77,7 +82,7 @@ int main(int argc, char** argv) {
       verdict = "run too short to reach the reference points";
     }
   }
-  runner->writeSummary({{"validation", validation}}, report);
+  runner->writeSummary({{"parameter_choice", parameterChoiceJson(scene->parameterChoice)}, {"validation", validation}}, report);
   if (report.failure)
     return reportBlowUp("dam-break", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::printf("dam-break: %llu steps, %.1f s wall, %.3g particle-updates/s, max density error %.2f %%, %s\n",

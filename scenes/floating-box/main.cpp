@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--body-rate", bodyRate, "rows of bodies.csv per simulated second (default: one per frame)")
       ->check(positive());
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
+  if (const std::string problem = checkParameterFlags(options.parameters, options.solver); !problem.empty())
+    return reportBadInput("floating-box", problem);
+  def.targetDensityError = Real(options.parameters.targetDensityError);
+  def.overrides = options.parameters.overrides();
 
   def.particleSpacing = Real(options.particleSpacing);
   def.tank = Vec3(Real(tank[0]), Real(tank[1]), Real(tank[2]));
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
               "dx %.4g m, c0 %.3g m/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), sim.bodies().size(), world.bodyCount(), double(density),
               double(def.particleSpacing), double(soundSpeed(sim.parameters().eos)), sim.executor().threads());
+  printParameterChoice("floating-box", scene->parameterChoice);
   const SceneReport report = runner->run();
   bodyOutput.flush();
   const double expected = double(density) / 1000.0 * boxSize[2];
@@ -111,7 +116,7 @@ int main(int argc, char** argv) {
   validation["archimedes_draft"] = expected;
   validation["worst_draft_error"] = worst;
   validation["coupling_seconds"] = scene->coupling->couplingSeconds();
-  runner->writeSummary({{"validation", validation}}, report);
+  runner->writeSummary({{"parameter_choice", parameterChoiceJson(scene->parameterChoice)}, {"validation", validation}}, report);
   if (report.failure)
     return reportBlowUp("floating-box", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::printf("floating-box: %llu steps, %.1f s wall (coupling %.2f s), %.3g particle-updates/s; draft%s vs "

@@ -21,7 +21,6 @@ int main(int argc, char** argv) {
   std::string eosName;
   std::string kernel = "cubic";
   double depth = def.waterDepth, width = def.tankWidth;
-  double soundSpeed = 0, viscosity = -1;
 
   CLI::App app("hydrostatic-tank: still water in an open tank; compares the bottom pressure with rho0*g*depth "
                "and reports the density error. Solver: wcsph (Tait EOS, default), dfsph or classic (see --solver).",
@@ -33,8 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "inner width of the square tank [m]")->check(positive())->capture_default_str();
   app.add_option("--kernel", kernel, "kernel: cubic, wendland or muller (poly6 + spiky)")
       ->check(CLI::IsMember({"cubic", "wendland", "muller"}))->capture_default_str();
-  app.add_option("--sound-speed", soundSpeed, "speed of sound c0 [m/s]; default 10 sqrt(2 g depth)")->check(positive());
-  app.add_option("--viscosity", viscosity, "kinematic viscosity [m^2/s]; default h c0 / 10 (artificial, alpha = 1)")
+  double alpha = -1;
+  app.add_option("--alpha", alpha, "artificial viscosity alpha: nu = alpha h c0 / 10; default 1 (WCSPH, classic: damps "
+                                   "the column's acoustic waves) or 0.1 (DFSPH)")
       ->check(nonNegative());
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
   if (!eosName.empty()) {
@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
       return reportBadInput("hydrostatic-tank", "--eos " + eosName + " contradicts --solver " + options.solver);
     options.solver = solver;
   }
+  if (const std::string problem = checkParameterFlags(options.parameters, options.solver); !problem.empty())
+    return reportBadInput("hydrostatic-tank", problem);
+  def.targetDensityError = Real(options.parameters.targetDensityError);
+  def.overrides = options.parameters.overrides();
 
   def.particleSpacing = Real(options.particleSpacing);
   def.waterDepth = Real(depth);
@@ -51,8 +55,7 @@ int main(int argc, char** argv) {
   def.solver = pressureSolverFor(options.solver);
   def.kernel = *parseKernelChoice(kernel);
   def.threads = options.threads;
-  if (soundSpeed > 0) def.soundSpeed = Real(soundSpeed);
-  if (viscosity >= 0) def.viscosity = Real(viscosity);
+  if (alpha >= 0) def.artificialViscosity = Real(alpha);
   if (options.particleSpacing > depth / 4 || options.particleSpacing > width / 4)
     return reportBadInput("hydrostatic-tank", "--dx " + std::to_string(options.particleSpacing) +
                                                   " is too coarse: it must be at most depth/4 and width/4");
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
               "nu %.3g m^2/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), double(tank->waterDepth), double(tank->soundSpeed),
               double(sim.parameters().viscosity), sim.executor().threads());
+  printParameterChoice("hydrostatic-tank", tank->parameterChoice);
 
   const double window = std::min(0.25, 0.5 * options.endTime);
   const SceneReport report = runner->run();
@@ -93,7 +97,7 @@ int main(int argc, char** argv) {
       {"final_mean_density_error", last.densityError.mean},
       {"density_error_bound", bound},
       {"final_kinetic_energy", last.kineticEnergy}};
-  runner->writeSummary({{"validation", validation}, {"water_depth", tank->waterDepth}}, report);
+  runner->writeSummary({{"parameter_choice", parameterChoiceJson(tank->parameterChoice)}, {"validation", validation}, {"water_depth", tank->waterDepth}}, report);
   if (report.failure)
     return reportBlowUp("hydrostatic-tank", sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   std::printf("bottom pressure (floor load, mean of last %.2f s): %.2f Pa vs rho0*g*depth %.2f Pa: error %+.2f %%\n",

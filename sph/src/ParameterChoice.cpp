@@ -19,6 +19,8 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0) {
 ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, PressureSolver solver,
                                  const ParameterOverrides& overrides, FluidParameters base) {
   ParameterChoice choice;
+  choice.scales = scales;
+  choice.overrides = overrides;
   FluidParameters& p = base;
   p.particleSpacing = scales.particleSpacing;
   p.solver = solver;
@@ -26,12 +28,19 @@ ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, Pressu
   const Real u = scales.speedValue();
   const Real governing = std::max(u, std::sqrt(scales.gravity * scales.height));
   const Real safeC0 = governing / std::sqrt(delta);
-  const Real c0 = overrides.soundSpeed ? *overrides.soundSpeed : safeC0;
-  if (overrides.soundSpeed && solver == PressureSolver::Wcsph && c0 < Real(0.999) * safeC0) {
+  const Real c0 = overrides.soundSpeed ? *overrides.soundSpeed
+                 : overrides.stiffness ? std::sqrt(*overrides.stiffness)
+                                       : safeC0;
+  if ((overrides.soundSpeed || overrides.stiffness) && solver == PressureSolver::Wcsph && c0 < Real(0.999) * safeC0) {
     const double implied = double(governing) * governing / (double(c0) * c0);
-    choice.warnings.push_back(format("warning: a sound speed of %.3g m/s implies a density error of %.2g %%, above the "
-                                     "target; %.3g m/s would be safe",
-                                     c0, 100 * implied, safeC0));
+    if (overrides.soundSpeed)
+      choice.warnings.push_back(format("warning: a sound speed of %.3g m/s implies a density error of %.2g %%, above "
+                                       "the target; %.3g m/s would be safe",
+                                       c0, 100 * implied, safeC0));
+    else
+      choice.warnings.push_back(format("warning: a stiffness of %.4g m^2/s^2 implies a density error of %.2g %%, above "
+                                       "the target; %.4g m^2/s^2 would be safe",
+                                       double(c0) * c0, 100 * implied, double(safeC0) * safeC0));
   }
   p.eos = makeEquationOfState(eos, p.restDensity, c0);
   const Real h = Real(0.5) * p.supportRadius();
@@ -49,26 +58,40 @@ ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, Pressu
   else
     p.timeStep.cfl = cfl;
   p.timeStep.maxTimeStep = Real(5e-3);
-  p.dfsph.densityTolerance = std::min(Real(1e-4), delta / Real(100));
-  p.dfsph.divergenceTolerance = Real(10) * p.dfsph.densityTolerance;
+  const Real safeTolerance = std::min(Real(1e-4), delta / Real(100));
+  p.dfsph.densityTolerance = overrides.densityTolerance ? *overrides.densityTolerance : safeTolerance;
+  p.dfsph.divergenceTolerance =
+      overrides.divergenceTolerance ? *overrides.divergenceTolerance
+                                    : std::min(Real(10) * p.dfsph.densityTolerance, Real(0.1));
+  if (solver == PressureSolver::Dfsph && p.dfsph.densityTolerance > delta)
+    choice.warnings.push_back(format("warning: a density tolerance of %.2g %% lets the mean density error exceed the "
+                                     "target of %.2g %%; %.2g %% would be safe",
+                                     100 * double(p.dfsph.densityTolerance), 100 * double(delta),
+                                     100 * double(safeTolerance)));
   choice.soundSpeed = c0;
   choice.stiffness = c0 * c0;
   choice.parameters = p;
   return choice;
 }
 
+Real ParameterChoice::cfl() const {
+  return parameters.solver == PressureSolver::Dfsph ? parameters.dfsph.cfl : parameters.timeStep.cfl;
+}
+
 std::string ParameterChoice::summary() const {
   const FluidParameters& p = parameters;
-  char text[400];
+  char text[600];
   if (p.solver == PressureSolver::Dfsph)
     std::snprintf(text, sizeof(text),
-                  "parameters: dfsph, density tolerance %.2g %%, divergence tolerance %.2g %%, CFL %.2g, nu %.3g m^2/s "
+                  "parameters (target density error %.2g %%, H %.3g m, U %.3g m/s): dfsph, density tolerance %.2g %%, divergence tolerance %.2g %%, CFL %.2g, nu %.3g m^2/s "
                   "(alpha %.2g), dt <= %.3g s",
+                  100 * double(scales.targetDensityError), double(scales.height), double(scales.speedValue()),
                   100 * double(p.dfsph.densityTolerance), 100 * double(p.dfsph.divergenceTolerance), double(p.dfsph.cfl),
                   double(p.viscosity), double(alpha), double(p.timeStep.maxTimeStep));
   else
     std::snprintf(text, sizeof(text),
-                  "parameters: c0 %.3g m/s (stiffness k %.3g m^2/s^2), CFL %.2g, nu %.3g m^2/s (alpha %.2g), dt <= %.3g s",
+                  "parameters (target density error %.2g %%, H %.3g m, U %.3g m/s): c0 %.3g m/s (stiffness k %.3g m^2/s^2), CFL %.2g, nu %.3g m^2/s (alpha %.2g), dt <= %.3g s",
+                  100 * double(scales.targetDensityError), double(scales.height), double(scales.speedValue()),
                   double(soundSpeed), double(stiffness), double(p.timeStep.cfl), double(p.viscosity), double(alpha),
                   double(p.timeStep.maxTimeStep));
   return text;

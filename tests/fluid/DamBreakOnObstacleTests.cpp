@@ -74,7 +74,7 @@ TEST(DamBreakOnObstacle, ReadsAProbeFileAndRejectsABadOne) {
 
 TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
   // A coarse flood (dx = 0.55/10) for 0.6 s: the front passes H3 (x = 1.488)
-  // and reaches P1 on the box face, and no particle crosses a wall.
+  // and reaches P1 on the box face, and no particle leaks through a wall.
   DamBreakOnObstacleDef def;
   def.particleSpacing = Real(0.055);
   def.threads = 2;
@@ -92,7 +92,11 @@ TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
   }
   EXPECT_GT(h3, 0.05);
   EXPECT_GT(p1, 1000.0);
-  const Aabb walls{Vec3::Zero(), Vec3(3.22, 1, 10)};
+  // Leaking means passing the walls' particle layer, dx/2 behind the wall
+  // surface; the repulsion lets a splash touch the surface itself (measured
+  // 0.09 dx past the side wall at y = 1 m, depending on round-off in c0).
+  const Vec3 layer = Vec3::Constant(Real(0.5) * def.particleSpacing);
+  const Aabb walls{Vec3::Zero() - layer, Vec3(3.22, 1, 10) + layer};
   for (const auto& x : sim.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 

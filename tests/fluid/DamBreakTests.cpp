@@ -1,4 +1,5 @@
-// Dam break: the WCSPH surge front follows Martin & Moyce 1952.
+// Dam break: the WCSPH surge front follows Martin & Moyce 1952, and the
+// automatic speed of sound keeps the density error at its target.
 
 #include <gtest/gtest.h>
 
@@ -6,42 +7,77 @@
 
 #include "DamBreak.hpp"
 #include "SceneRunner.hpp"
+#include "sph/FluidDiagnostics.hpp"
 
 namespace sph::scenes {
 namespace {
 
-TEST(DamBreak, FrontFollowsMartinMoyce1952) {
-  // Given the 2.25 in column (n^2 = 2) at dx = a/15, WCSPH with Tait
+struct DamBreakRun {
+  DamBreak scene;
+  std::vector<std::vector<double>> front;  ///< (t, x) every 1 ms
+  double maxDensityError = 0;              ///< over particles and steps
+};
+
+/// The 2.25 in column (n^2 = 2) at dx = a/15, WCSPH with Tait, run to
+/// T = t sqrt(2g/a) = 3.5.
+DamBreakRun runDamBreak(double targetDensityError) {
   DamBreakDef def;
   def.particleSpacing = def.columnWidth / 15;
   def.threads = 2;
-  DamBreak scene = buildDamBreak(def);
-  const auto reference = martinMoyceReference(scene.columnWidth, scene.columnHeight);
-  ASSERT_TRUE(reference.has_value());
-  // When it runs to T = t sqrt(2g/a) = 3.5, recording the front every 1 ms
-  const double endTime = 3.5 / std::sqrt(2 * 9.81 / scene.columnWidth);
-  std::vector<std::vector<double>> front;
-  Simulation& sim = scene.simulation;
+  def.targetDensityError = Real(targetDensityError);
+  DamBreakRun run{buildDamBreak(def), {}, 0};
+  const double endTime = 3.5 / std::sqrt(2 * 9.81 / run.scene.columnWidth);
+  Simulation& sim = run.scene.simulation;
   double nextSample = 0;
   while (sim.time() < endTime) {
     if (sim.time() >= nextSample) {
-      front.push_back({sim.time(), *FluidSampler(sim).frontPosition(4 * def.particleSpacing)});
+      run.front.push_back({sim.time(), *FluidSampler(sim).frontPosition(4 * def.particleSpacing)});
       nextSample += 1e-3;
     }
     const auto failure = sim.step();
-    ASSERT_FALSE(failure.has_value()) << failure->message;
+    if (failure) throw std::runtime_error(failure->message);
+    run.maxDensityError = std::max(run.maxDensityError, densityError(sim).max);
   }
+  return run;
+}
+
+TEST(DamBreak, FrontFollowsMartinMoyce1952) {
+  // Given the dam break with the automatic parameters (target density error 1 %)
+  const DamBreakRun run = runDamBreak(0.01);
+  const DamBreak& scene = run.scene;
+  const auto reference = martinMoyceReference(scene.columnWidth, scene.columnHeight);
+  ASSERT_TRUE(reference.has_value());
   // Then the front starts at the column's width
-  EXPECT_NEAR(front.front()[1] / scene.columnWidth, 1.0, 0.02);
+  EXPECT_NEAR(run.front.front()[1] / scene.columnWidth, 1.0, 0.02);
   // and stays within 0.3 a (RMS over the experiment's points up to T = 3.4,
   // no time shift) of the measured surge; SPH leads the experiment, whose
   // gate took time to open, by 0.1 - 0.3 a (measured 0.21 at dx = a/15 and a/20)
-  const auto error = frontError(front, *reference, scene.columnWidth);
+  const auto error = frontError(run.front, *reference, scene.columnWidth);
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->points, 5u);
   EXPECT_LT(error->rms, 0.3);
   // and no particle leaked out of the tank
-  for (const auto& x : sim.positions()) ASSERT_TRUE(scene.tankInner.contains(x)) << x.transpose();
+  for (const auto& x : scene.simulation.positions()) ASSERT_TRUE(scene.tankInner.contains(x)) << x.transpose();
+}
+
+// c0 = U / sqrt(delta) with U = sqrt(2 g H) bounds the compression (U / c0)^2
+// by delta. The surge front runs at 2 sqrt(g H) = sqrt(2) U and hits the end
+// wall, so the worst particle reaches a few delta: measured 3.0 delta at
+// delta = 1 %, 3.8 delta at 4 %, 4.3 delta at 0.25 %, while the mean over the
+// fluid stays near delta / 10. The two targets' ranges below do not overlap:
+// the error follows the target.
+void expectDensityErrorNearTarget(double target) {
+  const DamBreakRun run = runDamBreak(target);
+  EXPECT_GT(run.maxDensityError, target);
+  EXPECT_LT(run.maxDensityError, 5 * target);
+}
+
+TEST(DamBreakAutomaticSoundSpeed, KeepsTheMaximumDensityErrorNearTheDefaultTarget) {
+  expectDensityErrorNearTarget(0.01);
+}
+
+TEST(DamBreakAutomaticSoundSpeed, KeepsTheMaximumDensityErrorNearALooserTarget) {
+  expectDensityErrorNearTarget(0.04);
 }
 
 }  // namespace

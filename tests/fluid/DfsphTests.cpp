@@ -1,16 +1,45 @@
-// DFSPH (Bender & Koschier 2015, 2017): a dam break runs stably with a time
-// step many times WCSPH's, nearly incompressible.
+// DFSPH (Bender & Koschier 2015, 2017): still water holds the hydrostatic
+// pressure at the solver's tolerance; a dam break runs stably with a time step
+// many times WCSPH's, nearly incompressible.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "DamBreak.hpp"
+#include "HydrostaticTank.hpp"
 #include "SceneRunner.hpp"
 #include "sph/FluidDiagnostics.hpp"
 
 namespace sph::scenes {
 namespace {
+
+TEST(StillWaterDfsph, HoldsTheHydrostaticPressureAtTheSolverTolerance) {
+  // Given the 0.4 m deep still-water tank at dx = 0.02 m (8,000 particles), DFSPH
+  HydrostaticTankDef def = defaultHydrostaticTankDef();
+  def.threads = 2;
+  def.solver = PressureSolver::Dfsph;
+  HydrostaticTank tank = buildHydrostaticTank(def);
+  const double tolerance = tank.simulation.parameters().dfsph.densityTolerance;
+  // When it runs for 3 s, averaged over the last 1.5 s (each step's floor load
+  // swings by +-30 %: the two solves share gravity's impulse unevenly)
+  const HydrostaticRun run = runHydrostaticTank(tank, 3.0, 0.01, 1.5);
+  ASSERT_FALSE(run.failure.has_value()) << run.failure->message;
+  const double expected = run.expectedBottomPressure;
+  // Then the mean floor load and the fluid's own pressure at the floor are
+  // within 1 % of rho0 g H
+  EXPECT_NEAR(run.mean.floorPressure, expected, 0.01 * expected);
+  EXPECT_NEAR(run.mean.fluidPressureAtFloor, expected, 0.01 * expected);
+  // and the average density error is below the solver's tolerance
+  EXPECT_LT(run.mean.densityError.mean, tolerance);
+  EXPECT_GT(run.mean.densityError.mean, 0) << "no compression at all: the fluid carries no weight";
+  // and no particle went through the walls' particle layer, dx/2 behind the
+  // wall surface (DFSPH has no repulsion in the bulk: measured 1e-3 m = 0.05 dx
+  // below the floor)
+  const Vec3 layer = Vec3::Constant(Real(0.5) * def.particleSpacing);
+  const Aabb walls{tank.tankInner.lower - layer, tank.tankInner.upper + layer};
+  for (const auto& x : tank.simulation.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
+}
 
 TEST(DamBreakDfsph, RunsWithFiveTimesTheWcsphTimeStepAndStaysNearlyIncompressible) {
   // Given the dam-break column at dx = a/15, with DFSPH

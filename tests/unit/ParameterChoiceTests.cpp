@@ -55,5 +55,29 @@ TEST(ParameterChoice, DfsphTolerancesFollowTheTarget) {
               1e-10);
 }
 
+TEST(ParameterChoice, ClassicStiffnessOverrideIsWarnedAboutLikeASoundSpeed) {
+  // Given k = 25 m^2/s^2 (c0 = 5 m/s) for a 0.5 m column, whose safe c0 is 31.3 m/s
+  ParameterOverrides overrides;
+  overrides.stiffness = Real(25);
+  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Classic, PressureSolver::Wcsph, overrides);
+  // Then the stiffness is kept, and the warning names the safe stiffness c0^2
+  EXPECT_NEAR(std::get<ClassicEos>(choice.parameters.eos).stiffness, 25.0, 1e-4);
+  ASSERT_EQ(choice.warnings.size(), 1u);
+  EXPECT_NE(choice.warnings[0].find("stiffness of 25 m^2/s^2"), std::string::npos) << choice.warnings[0];
+  EXPECT_NE(choice.warnings[0].find("981 m^2/s^2 would be safe"), std::string::npos) << choice.warnings[0];
+}
+
+TEST(ParameterChoice, DfsphToleranceAboveTheTargetIsWarnedAbout) {
+  ParameterOverrides overrides;
+  overrides.densityTolerance = Real(0.02);  // twice the 1 % target
+  const ParameterChoice loose = chooseParameters(FlowScales{}, EosChoice::Tait, PressureSolver::Dfsph, overrides);
+  EXPECT_NEAR(loose.parameters.dfsph.densityTolerance, 0.02, 1e-9);
+  ASSERT_EQ(loose.warnings.size(), 1u);
+  EXPECT_NE(loose.warnings[0].find("0.01 % would be safe"), std::string::npos) << loose.warnings[0];
+  // and a tolerance below the target is not
+  overrides.densityTolerance = Real(0.005);
+  EXPECT_TRUE(chooseParameters(FlowScales{}, EosChoice::Tait, PressureSolver::Dfsph, overrides).warnings.empty());
+}
+
 }  // namespace
 }  // namespace sph

@@ -17,10 +17,11 @@
 ///                    0.25 sqrt(h / a), 0.125 h^2 / nu, at most 5 ms
 ///   DFSPH tolerances density min(1e-4, delta / 100), divergence ten times that
 ///
-/// Overrides: a sound speed, stiffness or CFL factor set by hand is kept, and
-/// warnings() says, once and in one line each, when it implies a density
-/// error above the target or a time step beyond the stability limit, with the
-/// value that would be safe.
+/// Overrides: every value set by hand is kept, and `warnings` says, once and
+/// in one line each, when a sound speed or stiffness implies a density error
+/// above the target, a CFL factor a time step beyond the stability limit, or
+/// a DFSPH density tolerance a mean error above the target, with the value
+/// that would be safe.
 
 #include <optional>
 #include <string>
@@ -42,17 +43,23 @@ struct FlowScales {
 /// What a user set by hand (unset: chosen).
 struct ParameterOverrides {
   std::optional<Real> soundSpeed;   ///< c0 [m/s]
+  std::optional<Real> stiffness;    ///< classic k [m^2/s^2]: c0 = sqrt(k); not with soundSpeed
   std::optional<Real> viscosity;    ///< nu [m^2/s]
   std::optional<Real> alpha;        ///< artificial viscosity alpha
   std::optional<Real> cfl;          ///< CFL factor
+  std::optional<Real> densityTolerance;     ///< DFSPH mean density error
+  std::optional<Real> divergenceTolerance;  ///< DFSPH mean divergence error
 };
 
 struct ParameterChoice {
+  FlowScales scales;                ///< what the choice was made from
+  ParameterOverrides overrides;     ///< what was set by hand
   FluidParameters parameters;       ///< with eos, viscosity, time step, DFSPH tolerances set
   std::vector<std::string> warnings;  ///< one line each
   Real soundSpeed = 0, stiffness = 0, alpha = 0;
   /// One line, for the start of a run.
   std::string summary() const;
+  Real cfl() const;
 };
 
 /// The largest CFL factors that stay stable (warned above).
