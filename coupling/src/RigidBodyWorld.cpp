@@ -199,6 +199,34 @@ Vec3 RigidBodyWorld::angularVelocity(std::size_t body) const {
   return fromBullet(m_bodies[body]->getAngularVelocity());
 }
 
+RigidBodyState RigidBodyWorld::state(std::size_t body) const {
+  const btRigidBody& b = *m_bodies[body];
+  const btTransform& t = b.getCenterOfMassTransform();
+  RigidBodyState s;
+  for (int row = 0; row < 3; ++row)
+    for (int column = 0; column < 3; ++column) s.transform[std::size_t(3 * row + column)] = t.getBasis()[row][column];
+  for (int k = 0; k < 3; ++k) {
+    s.transform[std::size_t(9 + k)] = t.getOrigin()[k];
+    s.linearVelocity[std::size_t(k)] = b.getLinearVelocity()[k];
+    s.angularVelocity[std::size_t(k)] = b.getAngularVelocity()[k];
+  }
+  return s;
+}
+
+void RigidBodyWorld::restoreState(std::size_t index, const RigidBodyState& s) {
+  btRigidBody& body = *m_bodies[index];
+  const auto& m = s.transform;
+  btTransform t(btMatrix3x3(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]), btVector3(m[9], m[10], m[11]));
+  body.clearForces();
+  // Velocities first: setCenterOfMassTransform copies them as the
+  // interpolation velocities, as Bullet's own integration leaves them.
+  body.setLinearVelocity(btVector3(s.linearVelocity[0], s.linearVelocity[1], s.linearVelocity[2]));
+  body.setAngularVelocity(btVector3(s.angularVelocity[0], s.angularVelocity[1], s.angularVelocity[2]));
+  body.setCenterOfMassTransform(t);
+  if (body.getMotionState()) body.getMotionState()->setWorldTransform(t);
+  m_world->updateSingleAabb(&body);
+}
+
 void RigidBodyWorld::applyWrench(std::size_t body, const Vec3& force, const Vec3& torque) {
   m_bodies[body]->applyCentralForce(toBullet(force));
   m_bodies[body]->applyTorque(toBullet(torque));

@@ -16,6 +16,12 @@ void CsvTable::addRow(std::vector<double> row) {
   m_rows.push_back(std::move(row));
 }
 
+void CsvTable::restore(std::vector<std::vector<double>> rows) {
+  for (const auto& row : rows)
+    if (row.size() != m_columns.size()) throw std::invalid_argument("CsvTable: row size differs from the header");
+  m_rows = std::move(rows);
+}
+
 void CsvTable::flush() const {
   std::string text;
   for (std::size_t c = 0; c < m_columns.size(); ++c) text += (c ? "," : "") + m_columns[c];

@@ -21,6 +21,12 @@ std::size_t ParticleStore::append(std::size_t count) {
   return first;
 }
 
+void ParticleStore::resizeForRestore(std::size_t count, std::uint32_t nextId) {
+  m_size = count;
+  for (auto& field : m_fields) field->resize(m_size);
+  m_nextId = nextId;
+}
+
 void ParticleStore::compact(std::span<const bool> keep) {
   if (keep.size() != m_size) throw std::invalid_argument("ParticleStore::compact: mask size differs from store size");
   std::vector<std::uint32_t> kept;

@@ -90,6 +90,55 @@ std::optional<GuardViolation> Simulation::step() {
   return finishStep(dt);
 }
 
+SimulationState Simulation::saveState() const {
+  SimulationState state;
+  state.time = m_time;
+  state.steps = m_steps;
+  state.lastTimeStep = m_lastTimeStep;
+  state.spilled = m_spilled;
+  state.particleCount = m_fluid.size();
+  state.nextId = m_fluid.nextId();
+  for (const auto& field : m_fluid.fields())
+    state.fields.push_back({field->name(), field->valueSize(), field->bytes()});
+  for (std::uint32_t b = 0; b < m_dynamic.bodyCount(); ++b) {
+    state.bodyForces.push_back(m_dynamic.force(b));
+    state.bodyTorques.push_back(m_dynamic.torque(b));
+  }
+  state.boundaryForces = m_boundaryForces;
+  state.boundaryForcesStep = m_boundaryForcesStep;
+  return state;
+}
+
+void Simulation::restoreState(const SimulationState& state) {
+  const auto& fields = m_fluid.fields();
+  require(state.fields.size() == fields.size(), "the saved fluid has " + std::to_string(state.fields.size()) +
+                                                    " fields, this one " + std::to_string(fields.size()));
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const auto& saved = state.fields[k];
+    require(saved.name == fields[k]->name() && saved.valueSize == fields[k]->valueSize(),
+            "saved fluid field '" + saved.name + "' does not match field '" + fields[k]->name() + "'");
+    require(saved.bytes.size() == state.particleCount * saved.valueSize,
+            "saved fluid field '" + saved.name + "' has the wrong size");
+  }
+  require(state.bodyForces.size() == m_dynamic.bodyCount() && state.bodyTorques.size() == m_dynamic.bodyCount(),
+          "the saved state has " + std::to_string(state.bodyForces.size()) + " bodies, this scene " +
+              std::to_string(m_dynamic.bodyCount()));
+  require(state.boundaryForces.empty() || state.boundaryForces.size() == m_boundary.size(),
+          "the saved boundary forces do not match the boundary");
+  require(std::isfinite(state.time) && state.time >= 0 && state.lastTimeStep >= 0, "the saved clock is invalid");
+  m_fluid.resizeForRestore(static_cast<std::size_t>(state.particleCount), state.nextId);
+  for (std::size_t k = 0; k < fields.size(); ++k) fields[k]->assignBytes(state.fields[k].bytes);
+  for (std::uint32_t b = 0; b < m_dynamic.bodyCount(); ++b)
+    m_dynamic.restoreReactions(b, state.bodyForces[b], state.bodyTorques[b]);
+  m_boundaryForces = state.boundaryForces;
+  m_boundaryForcesStep = state.boundaryForcesStep;
+  m_time = state.time;
+  m_steps = state.steps;
+  m_lastTimeStep = state.lastTimeStep;
+  m_spilled = static_cast<std::size_t>(state.spilled);
+  m_stats = SolverStats{};
+}
+
 std::optional<GuardViolation> Simulation::guardDensity() {
   ScopedPhaseTimer timer(m_profile, Phase::Guard);
   return checkDensity(m_guard, m_parameters.restDensity, densities(), m_fluid.ids(), m_executor);

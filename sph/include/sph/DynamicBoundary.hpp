@@ -60,6 +60,11 @@ class DynamicBoundary {
   const Vec3& torque(std::uint32_t body) const { return m_bodies[body].torque; }
   /// Called by the fluid step with the reaction on every particle.
   void sumReactions(std::span<const Vec3> particleForces);
+  /// Sets body b's force and torque as a checkpoint saved them.
+  void restoreReactions(std::uint32_t body, const Vec3& force, const Vec3& torque) {
+    m_bodies[body].force = force;
+    m_bodies[body].torque = torque;
+  }
 
  private:
   struct Body {

@@ -13,7 +13,9 @@
 /// addressed by a typed handle returned at registration; looking up by name is
 /// for output and tests.
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <span>
@@ -44,6 +46,13 @@ class ParticleStore {
     virtual void resize(std::size_t n) = 0;
     /// Reorders so that new element k is old element newToOld[k].
     virtual void permute(std::span<const std::uint32_t> newToOld) = 0;
+    /// Bytes per value (sizeof(T)).
+    virtual std::size_t valueSize() const = 0;
+    /// The values' bytes, as stored (for checkpoints: bit-exact).
+    virtual std::vector<std::byte> bytes() const = 0;
+    /// Overwrites the values with `bytes` (as bytes() gave them); throws
+    /// std::invalid_argument unless it holds exactly the current count.
+    virtual void assignBytes(std::span<const std::byte> bytes) = 0;
 
    private:
     std::string m_name;
@@ -59,6 +68,17 @@ class ParticleStore {
       m_scratch.resize(m_values.size());
       for (std::size_t k = 0; k < newToOld.size(); ++k) m_scratch[k] = m_values[newToOld[k]];
       m_values.swap(m_scratch);
+    }
+    std::size_t valueSize() const override { return sizeof(T); }
+    std::vector<std::byte> bytes() const override {
+      std::vector<std::byte> out(m_values.size() * sizeof(T));
+      if (!out.empty()) std::memcpy(out.data(), static_cast<const void*>(m_values.data()), out.size());
+      return out;
+    }
+    void assignBytes(std::span<const std::byte> bytes) override {
+      if (bytes.size() != m_values.size() * sizeof(T))
+        throw std::invalid_argument("particle field '" + name() + "': wrong number of bytes");
+      if (!bytes.empty()) std::memcpy(static_cast<void*>(m_values.data()), bytes.data(), bytes.size());
     }
     std::vector<T>& values() { return m_values; }
     const std::vector<T>& values() const { return m_values; }
@@ -119,6 +139,13 @@ class ParticleStore {
 
   /// The stable particle ids (registered as field "id").
   std::span<const std::uint32_t> ids() const { return get(m_idField); }
+  /// The id the next appended particle gets.
+  std::uint32_t nextId() const { return m_nextId; }
+
+  /// Restoring a checkpoint: resizes every field to `count` particles (the
+  /// caller then overwrites every field, ids included, with assignBytes) and
+  /// sets the next id.
+  void resizeForRestore(std::size_t count, std::uint32_t nextId);
 
  private:
   template <class T>

@@ -52,6 +52,7 @@
 #include "sph/NeighborList.hpp"
 #include "sph/ParticleStore.hpp"
 #include "sph/PhaseProfile.hpp"
+#include "sph/SimulationState.hpp"
 #include "sph/StaticBoundary.hpp"
 #include "sph/UniformGrid.hpp"
 
@@ -124,6 +125,14 @@ class Simulation {
   /// boundaryForcesStep() (the steps counted by stepCount(), 1 = the first).
   std::span<const Vec3> boundaryForces() const { return m_boundaryForces; }
   std::uint64_t boundaryForcesStep() const { return m_boundaryForcesStep; }
+
+  /// The restart state (SimulationState.hpp), between steps.
+  SimulationState saveState() const;
+  /// Replaces the state with a saved one. The Simulation must have been built
+  /// from the same scene and parameters (same fields, bodies and boundary);
+  /// throws std::invalid_argument naming what differs otherwise, leaving the
+  /// fluid in an unspecified state.
+  void restoreState(const SimulationState& state);
 
   // --- passes, public for benchmarks (bench/): step() runs them in this
   // order; calling one alone only makes sense for timing it. ---

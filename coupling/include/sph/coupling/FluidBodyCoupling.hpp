@@ -35,11 +35,13 @@ class FluidBodyCoupling {
   std::optional<GuardViolation> step();
 
   RigidBodyWorld& world() { return m_world; }
+  /// Moves every body's particles to its Bullet pose and velocities (done
+  /// after each step; call it after restoring body states).
+  void pushBodyStates();
   /// Wall time spent in the exchange and the Bullet step [s].
   double couplingSeconds() const { return m_seconds; }
 
  private:
-  void pushBodyStates();
   RigidBodyWorld& m_world;
   Simulation& m_simulation;
   double m_seconds = 0;

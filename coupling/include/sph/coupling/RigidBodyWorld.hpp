@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <memory>
 #include <variant>
 #include <vector>
@@ -87,6 +88,17 @@ struct RigidBodyDef {
   Real restitution = Real(0.1);  ///< Bullet contact restitution
 };
 
+/// A dynamic body's state as Bullet holds it, for checkpoints: the
+/// centre-of-mass transform (basis rows, then origin) and the velocities, bit
+/// for bit. Bullet's contact caches (persistent manifolds and their
+/// warm-start impulses) and its broadphase pair order are not part of it: a
+/// restored body in contact continues to round-off, not bit for bit.
+struct RigidBodyState {
+  std::array<btScalar, 12> transform{};
+  std::array<btScalar, 3> linearVelocity{};   ///< [m/s]
+  std::array<btScalar, 3> angularVelocity{};  ///< [rad/s]
+};
+
 class RigidBodyWorld {
  public:
   explicit RigidBodyWorld(const Vec3& gravity);
@@ -110,6 +122,10 @@ class RigidBodyWorld {
   Eigen::Quaternion<Real> orientation(std::size_t body) const;
   Vec3 linearVelocity(std::size_t body) const;
   Vec3 angularVelocity(std::size_t body) const;
+
+  RigidBodyState state(std::size_t body) const;
+  /// Puts body `body` into a saved state (between steps; no forces pending).
+  void restoreState(std::size_t body, const RigidBodyState& state);
 
   /// Applies a force through the centre of mass [N] and a torque [N m] for
   /// the next step only.

@@ -21,6 +21,9 @@ class CsvTable {
 
   const std::vector<std::string>& columns() const { return m_columns; }
   const std::vector<std::vector<double>>& rows() const { return m_rows; }
+  /// Replaces the rows (resuming a run); throws std::invalid_argument if a
+  /// row's size differs from the number of columns. Written by the next flush().
+  void restore(std::vector<std::vector<double>> rows);
 
  private:
   std::filesystem::path m_path;

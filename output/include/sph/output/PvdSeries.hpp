@@ -21,6 +21,10 @@ class PvdSeries {
 
   const std::filesystem::path& path() const { return m_path; }
   std::size_t size() const { return m_frames.size(); }
+  /// (time, file name) of every frame so far.
+  const std::vector<std::pair<double, std::string>>& frames() const { return m_frames; }
+  /// Replaces the frames (resuming a run); the .pvd is rewritten by the next add().
+  void restore(std::vector<std::pair<double, std::string>> frames) { m_frames = std::move(frames); }
 
  private:
   std::filesystem::path m_path;
