@@ -1,6 +1,7 @@
 # Scene builders shared by the executables, the tests and the benchmarks.
 add_library(scene_common
   common/BodyOutput.cpp
+  common/Checkpoint.cpp
   common/DamBreak.cpp
   common/DamBreakOnObstacle.cpp
   common/FloatingBox.cpp

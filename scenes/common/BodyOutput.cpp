@@ -1,5 +1,6 @@
 #include "BodyOutput.hpp"
 
+#include "Checkpoint.hpp"
 #include "sph/coupling/ShapeMesh.hpp"
 #include "sph/output/BodyMeshWriter.hpp"
 #include "sph/output/PvdSeries.hpp"
@@ -44,6 +45,43 @@ void BodyOutput::writeFrame(std::size_t frame, double time, const std::vector<Bo
 
 void BodyOutput::flush() {
   if (m_table) m_table->flush();
+}
+
+void BodyOutput::save(CheckpointWriter& out) const {
+  out.put<std::uint8_t>(m_table ? 1 : 0);
+  if (!m_table) return;
+  out.put<std::uint64_t>(m_table->rows().size());
+  for (const auto& row : m_table->rows()) out.putVector(row);
+  out.put<std::uint64_t>(m_series->frames().size());
+  for (const auto& [t, name] : m_series->frames()) {
+    out.put(t);
+    out.putString(name);
+  }
+}
+
+void BodyOutput::restore(CheckpointReader& in, const std::filesystem::path& from) {
+  const bool saved = in.get<std::uint8_t>() != 0;
+  if (saved != m_table.has_value()) throw CheckpointError("the checkpoint's body output does not match this run's");
+  if (!m_table) return;
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(in.get<std::uint64_t>()));
+  for (auto& row : rows) {
+    row = in.getVector<double>();
+    if (row.size() != m_table->columns().size()) throw CheckpointError("the checkpoint's bodies.csv rows do not match this scene's");
+  }
+  m_table->restore(std::move(rows));
+  std::vector<std::pair<double, std::string>> frames(static_cast<std::size_t>(in.get<std::uint64_t>()));
+  for (auto& [t, name] : frames) {
+    t = in.get<double>();
+    name = in.getString();
+    if (name.find('/') != std::string::npos || name.find("..") != std::string::npos)
+      throw CheckpointError("the checkpoint is corrupt (frame name '" + name + "')");
+  }
+  std::error_code same;
+  if (!std::filesystem::equivalent(from, m_folder, same))
+    for (const auto& [t, name] : frames)
+      if (std::filesystem::exists(from / name))
+        std::filesystem::copy_file(from / name, m_folder / name, std::filesystem::copy_options::overwrite_existing);
+  m_series->restore(std::move(frames));
 }
 
 std::vector<BodySnapshot> snapshotsOf(const coupling::RigidBodyWorld& world, const DynamicBoundary& bodies) {

@@ -27,6 +27,9 @@
 
 namespace sph::scenes {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 struct BodySnapshot {
   Vec3 position = Vec3::Zero();
   Eigen::Quaternion<Real> orientation = Eigen::Quaternion<Real>::Identity();
@@ -46,6 +49,12 @@ class BodyOutput {
   /// bodies_<frame>.vtp, its entry in bodies.pvd, and bodies.csv so far.
   void writeFrame(std::size_t frame, double time, const std::vector<BodySnapshot>& bodies);
   void flush();
+
+  /// Checkpoints: the rows and frames so far (Checkpoint.hpp).
+  void save(CheckpointWriter& out) const;
+  /// Reads what save() wrote; copies the body frames from `from` when the
+  /// output folder is another one. Throws CheckpointError if they do not fit.
+  void restore(CheckpointReader& in, const std::filesystem::path& from);
 
  private:
   std::filesystem::path m_folder;

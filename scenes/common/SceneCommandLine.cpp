@@ -1,8 +1,13 @@
 #include "SceneCommandLine.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <set>
+#include <sstream>
+#include <vector>
 
 namespace sph::scenes {
 
@@ -31,6 +36,59 @@ int reportBlowUp(const std::string& scene, unsigned long long step, double time,
   std::fprintf(stderr, "%s: blow-up at step %llu (t = %.5g s): %s: %s\n", scene.c_str(), step, time, check.c_str(),
                message.c_str());
   return kExitBlowUp;
+}
+
+namespace {
+
+/// "0.020" -> "0.02" (the shortest text that reads back as the same
+/// double); words stay as they are.
+std::string normalizedToken(const std::string& token) {
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(token, &used);
+    if (used == token.size()) {
+      char text[40];
+      const auto end = std::to_chars(text, text + sizeof(text), value).ptr;
+      return std::string(text, end);
+    }
+  } catch (...) {
+  }
+  return token;
+}
+
+/// Splits CLI11's values and default strings ("[1,1,1]", "0.5") into tokens.
+void appendTokens(const std::string& text, std::vector<std::string>& out) {
+  std::string cleaned = text;
+  for (char& c : cleaned)
+    if (c == '[' || c == ']' || c == ',') c = ' ';
+  std::istringstream in(cleaned);
+  for (std::string token; in >> token;) out.push_back(normalizedToken(token));
+}
+
+}  // namespace
+
+std::string parameterRecord(const CLI::App& app) {
+  static const std::set<std::string> runControl{"--help",           "--threads",    "--end-time",
+                                                "--max-steps",      "--out",        "--no-output",
+                                                "--write-boundary", "--resume",     "--checkpoint-every"};
+  std::vector<std::string> lines;
+  for (const CLI::Option* option : app.get_options()) {
+    const std::string name = option->get_name();
+    if (runControl.contains(name)) continue;
+    std::vector<std::string> tokens;
+    if (option->count() > 0)
+      for (const std::string& result : option->results()) appendTokens(result, tokens);
+    else
+      appendTokens(option->get_default_str(), tokens);
+    std::string line = name;
+    if (tokens.empty()) line += " (default)";
+    for (const std::string& token : tokens) line += " " + token;
+    lines.push_back(line);
+  }
+  std::sort(lines.begin(), lines.end());
+  std::string record;
+  for (const std::string& line : lines) record += line + "\n";
+  return record;
 }
 
 namespace {

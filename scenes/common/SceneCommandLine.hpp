@@ -26,6 +26,14 @@ int reportBadInput(const std::string& scene, const std::string& message);
 int reportBlowUp(const std::string& scene, unsigned long long step, double time, const std::string& check,
                  const std::string& message);
 
+/// The flags that decide the physics and the output series, one
+/// "--flag value" per line, sorted, numbers normalized (shortest round trip), defaults
+/// spelled out where the option shows them ("(default)" otherwise). Run
+/// control is left out: --help, --threads, --end-time, --max-steps, --out,
+/// --no-output, --write-boundary, --checkpoint-every, --resume. A checkpoint
+/// stores it; resuming with another record is refused.
+std::string parameterRecord(const CLI::App& app);
+
 /// A validator accepting numbers in (0, inf).
 CLI::Validator positive();
 /// A validator accepting numbers in [0, inf).

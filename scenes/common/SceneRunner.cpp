@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "Checkpoint.hpp"
 #include "SceneCommandLine.hpp"
 #include "sph/output/AtomicFile.hpp"
 #include "sph/output/CsvTable.hpp"
@@ -32,6 +33,29 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
                  "see README) or classic (p = k (rho - rho0))")
       ->check(CLI::IsMember({"dfsph", "wcsph", "classic"}))
       ->capture_default_str();
+  CLI::Option* noOutput = app.get_option("--no-output");
+  app.add_option("--checkpoint-every", o.checkpointEvery,
+                 "write <out>/checkpoint.bin, the full state (latest only, atomically), every SECONDS of simulated "
+                 "time; continue with --resume")
+      ->check(positive())
+      ->excludes(noOutput);
+  app.add_option("--resume", o.resumeFolder,
+                 "continue the run whose checkpoint.bin is in DIR, writing into DIR (or --out): same scene and flags; "
+                 "only --end-time, --max-steps (counts all steps), --threads, --out, --checkpoint-every and "
+                 "--write-boundary may differ")
+      ->excludes(noOutput);
+  app.final_callback([&app, &o] {
+    o.parameterRecord = parameterRecord(app);
+    if (o.resumeFolder.empty()) return;
+    const std::filesystem::path file = std::filesystem::path(o.resumeFolder) / kCheckpointFileName;
+    if (!std::filesystem::is_regular_file(file))
+      throw CLI::ValidationError("--resume", "no checkpoint '" + file.string() + "' (write one with --checkpoint-every)");
+    try {
+      o.resumePayload = readCheckpoint(file, app.get_name(), o.parameterRecord);
+    } catch (const CheckpointError& e) {
+      throw CLI::ValidationError("--resume", e.what());
+    }
+  });
 }
 
 EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Classic : EosChoice::Tait; }
@@ -46,8 +70,9 @@ SceneRunner::SceneRunner(std::string sceneName, Simulation& simulation, const Co
       m_options(options),
       m_probes(std::move(probes)),
       m_hooks(std::move(hooks)) {
-  m_folder = options.outputFolder.empty() ? std::filesystem::path("results") / m_name
-                                          : std::filesystem::path(options.outputFolder);
+  m_folder = !options.outputFolder.empty()  ? std::filesystem::path(options.outputFolder)
+             : !options.resumeFolder.empty() ? std::filesystem::path(options.resumeFolder)
+                                             : std::filesystem::path("results") / m_name;
   if (!options.noOutput) output::ensureWritableFolder(m_folder);
 }
 
@@ -63,8 +88,92 @@ SceneReport SceneRunner::run() {
   if (write && m_options.writeBoundary) output::writeBoundaryVtp(m_folder / "boundary.vtp", sim.boundary());
 
   const double frameInterval = 1.0 / m_options.fps;
-  double nextFrame = 0, nextProbe = 0, nextProgress = 0;
+  double nextFrame = 0, nextProbe = 0, nextProgress = 0, nextBody = 0;
   double densitySamples = 0;
+  const bool bodyForces = m_hooks.onBodySample && m_hooks.bodiesNeedBoundaryForces;
+  const double bodyInterval = m_hooks.bodyInterval > 0 ? m_hooks.bodyInterval : frameInterval;
+
+  // Checkpoints: the runner's state, the Simulation's, the scene's.
+  auto saveRunner = [&](CheckpointWriter& out) {
+    for (const double t : {nextFrame, nextProbe, nextBody, densitySamples}) out.put(t);
+    out.put<std::uint64_t>(report.frames);
+    out.put<std::uint64_t>(series.frames().size());
+    for (const auto& [t, name] : series.frames()) {
+      out.put(t);
+      out.putString(name);
+    }
+    out.put<std::uint64_t>(report.probeRows.size());
+    for (const auto& row : report.probeRows) out.putVector(row);
+    for (const double v : {report.worstDensityError.max, report.worstDensityError.mean, report.meanDensityError,
+                           report.meanDensityIterations, report.meanDivergenceIterations,
+                           report.worstSolvedDensityError, report.worstSolvedDivergenceError})
+      out.put(v);
+    out.put<std::int32_t>(report.maxDensityIterations);
+    out.put<std::int32_t>(report.maxDivergenceIterations);
+  };
+  auto loadRunner = [&](CheckpointReader& in, const std::filesystem::path& from) {
+    for (double* t : {&nextFrame, &nextProbe, &nextBody, &densitySamples}) *t = in.get<double>();
+    report.frames = static_cast<std::size_t>(in.get<std::uint64_t>());
+    std::vector<std::pair<double, std::string>> frames(static_cast<std::size_t>(in.get<std::uint64_t>()));
+    if (frames.size() != report.frames) throw CheckpointError("the checkpoint is corrupt (frame count)");
+    for (auto& [t, name] : frames) {
+      t = in.get<double>();
+      name = in.getString();
+      if (name.find('/') != std::string::npos || name.find("..") != std::string::npos)
+        throw CheckpointError("the checkpoint is corrupt (frame name '" + name + "')");
+    }
+    const auto rows = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < rows; ++k) {
+      report.probeRows.push_back(in.getVector<double>());
+      if (report.probeRows.back().size() != report.probeColumns.size())
+        throw CheckpointError("the checkpoint's probes do not match this scene's");
+    }
+    for (double* v : {&report.worstDensityError.max, &report.worstDensityError.mean, &report.meanDensityError,
+                      &report.meanDensityIterations, &report.meanDivergenceIterations,
+                      &report.worstSolvedDensityError, &report.worstSolvedDivergenceError})
+      *v = in.get<double>();
+    report.maxDensityIterations = in.get<std::int32_t>();
+    report.maxDivergenceIterations = in.get<std::int32_t>();
+    // Frames written before the checkpoint, when the output goes elsewhere.
+    std::error_code same;
+    if (!std::filesystem::equivalent(from, m_folder, same))
+      for (const auto& [t, name] : frames)
+        if (std::filesystem::exists(from / name))
+          std::filesystem::copy_file(from / name, m_folder / name, std::filesystem::copy_options::overwrite_existing);
+    series.restore(std::move(frames));
+    probeTable.restore(report.probeRows);
+  };
+  auto writeCheckpoint = [&] {
+    const auto begin = std::chrono::steady_clock::now();
+    CheckpointWriter out;
+    saveRunner(out);
+    putSimulationState(out, sim.saveState());
+    if (m_hooks.saveState) m_hooks.saveState(out);
+    scenes::writeCheckpoint(m_folder / kCheckpointFileName, m_name, m_options.parameterRecord, out.bytes());
+    report.outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
+  if (m_options.resumePayload) {
+    const std::filesystem::path from(m_options.resumeFolder);
+    CheckpointReader in(*m_options.resumePayload);
+    try {
+      loadRunner(in, from);
+      sim.restoreState(getSimulationState(in));
+      if (m_hooks.loadState) m_hooks.loadState(in, from);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError(std::string("--resume: the checkpoint does not fit this scene: ") + e.what());
+    } catch (const std::filesystem::filesystem_error& e) {
+      throw CheckpointError(std::string("--resume: cannot copy the frames written before the checkpoint: ") + e.what());
+    } catch (const CheckpointError& e) {
+      throw CheckpointError(std::string("--resume: ") + e.what());
+    }
+    if (!in.atEnd()) throw CheckpointError("--resume: the checkpoint has trailing bytes this scene does not read");
+    m_resumedStep = sim.stepCount();
+    m_resumedTime = sim.time();
+  }
+  const double every = m_options.checkpointEvery;
+  double nextCheckpoint = every > 0 ? every * (std::floor(sim.time() / every) + 1) : 0;
+  const double startTime = sim.time();
+  const std::uint64_t startSteps = sim.stepCount();
   const auto start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto sampleProbes = [&] {
@@ -93,8 +202,9 @@ SceneReport SceneRunner::run() {
   };
   auto progress = [&](bool last) {
     const double seconds = wall();
-    const double rate = seconds > 0 ? double(sim.stepCount()) / seconds : 0;
-    const double left = sim.time() > 0 ? seconds * (m_options.endTime - sim.time()) / sim.time() : 0;
+    const double rate = seconds > 0 ? double(sim.stepCount() - startSteps) / seconds : 0;
+    const double done = sim.time() - startTime;
+    const double left = done > 0 ? seconds * (m_options.endTime - sim.time()) / done : 0;
     std::fprintf(stderr, "%s%s: t = %.4f / %.4f s, %llu steps, %.0f steps/s, ETA %.0f s   %s", interactive ? "\r" : "",
                  m_name.c_str(), sim.time(), m_options.endTime, static_cast<unsigned long long>(sim.stepCount()), rate,
                  std::max(0.0, left), (interactive && !last) ? "" : "\n");
@@ -107,13 +217,10 @@ SceneReport SceneRunner::run() {
     report.meanDensityError += e.mean;
     densitySamples += 1;
   };
-  if (!m_probes.needsBoundaryForces) {
+  if (!m_probes.needsBoundaryForces && !m_resumedStep) {
     sampleProbes();
     nextProbe += m_probes.interval;
   }
-  const bool bodyForces = m_hooks.onBodySample && m_hooks.bodiesNeedBoundaryForces;
-  const double bodyInterval = m_hooks.bodyInterval > 0 ? m_hooks.bodyInterval : frameInterval;
-  double nextBody = 0;
   const bool limited = m_options.maxSteps > 0;
   while (sim.time() < m_options.endTime && (!limited || sim.stepCount() < m_options.maxSteps)) {
     if (sim.time() >= nextFrame) {  // frames show the state at the start of a step
@@ -158,6 +265,13 @@ SceneReport SceneRunner::run() {
       m_hooks.onBodySample(sim.time());
       while (nextBody <= sim.time()) nextBody += bodyInterval;
       report.outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    }
+    // After everything this step wrote, before the next step's frame; never
+    // at the last step (a stopped run's final frame and probe row are not
+    // part of the run it may be resumed into).
+    if (every > 0 && !last && sim.time() >= nextCheckpoint) {
+      writeCheckpoint();
+      while (nextCheckpoint <= sim.time()) nextCheckpoint += every;
     }
   }
   if (!report.failure) writeFrame();  // the final state, unless the guard rejected it
@@ -219,6 +333,9 @@ nlohmann::json SceneRunner::summary(const SceneReport& report) const {
   }
   j["mean_time_step"] = sim.stepCount() > 0 ? sim.time() / double(sim.stepCount()) : 0.0;
   j["frames"] = report.frames;
+  if (m_options.checkpointEvery > 0) j["checkpoint_every"] = m_options.checkpointEvery;
+  if (m_resumedStep)
+    j["resumed_from"] = {{"folder", m_options.resumeFolder}, {"step", *m_resumedStep}, {"time", m_resumedTime}};
   if (report.failure) {
     j["failure"] = {{"check", report.failure->check},
                     {"message", report.failure->message},

@@ -8,12 +8,23 @@
 ///                   boundary.vtp           static walls (--write-boundary)
 ///                   probes.csv             time + one column per probe
 ///                   run.json               parameters, counts, timing, errors
+///                   checkpoint.bin         the full state (--checkpoint-every)
+///
+/// Checkpoints (Checkpoint.hpp): with --checkpoint-every S, after the first
+/// step at or past each multiple of S (but not the last step), the runner
+/// writes its own state (next frame, probe and body-row times, frame count,
+/// the series and probe rows so far, the statistics), the Simulation's and
+/// the scene's (SceneHooks::saveState). --resume DIR restores all of it into
+/// a scene built from the same flags and continues: the same frame numbers,
+/// probes.csv and fluid.pvd go on where the checkpoint left them, and files
+/// a stopped run wrote after its checkpoint are overwritten.
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +35,13 @@
 
 namespace sph::scenes {
 
-/// Flags every scene has.
+class CheckpointWriter;
+class CheckpointReader;
+
+/// Flags every scene has. Also registers the check, run when the command line
+/// has been parsed, that fills parameterRecord and reads --resume's
+/// checkpoint (a CLI::ValidationError naming --resume if it cannot be used);
+/// `app` and `options` must outlive app.parse().
 struct CommonOptions {
   double particleSpacing = 0.01;  ///< --dx [m]
   double endTime = 1;             ///< --end-time [s]
@@ -35,6 +52,15 @@ struct CommonOptions {
   int threads = 0;                ///< --threads, 0 = all cores
   std::uint64_t maxSteps = 0;     ///< --max-steps, 0 = no limit
   std::string solver = "wcsph";   ///< --solver dfsph|wcsph|classic
+  double checkpointEvery = 0;     ///< --checkpoint-every [simulated s], 0 = none
+  std::string resumeFolder;       ///< --resume DIR
+  /// Set when the command line is parsed: the physics flags, one
+  /// "--flag value" per line (all but run control: --threads, --end-time,
+  /// --max-steps, --out, --checkpoint-every, --resume, --write-boundary).
+  std::string parameterRecord;
+  /// With --resume: the checkpoint's payload, already checked against the
+  /// scene and parameterRecord.
+  std::shared_ptr<const std::string> resumePayload;
 };
 
 void addCommonOptions(CLI::App& app, CommonOptions& options);
@@ -87,6 +113,13 @@ struct SceneHooks {
   std::function<void(double)> onBodySample;
   double bodyInterval = 0;
   bool bodiesNeedBoundaryForces = false;
+  /// Checkpoints: the scene's own state (bodies, their output tables),
+  /// written after the runner's and the Simulation's.
+  std::function<void(CheckpointWriter&)> saveState;
+  /// Reads back what saveState wrote, after the Simulation is restored.
+  /// `from`: the folder of the run being resumed (copy files written there
+  /// when folder() is another one). Throws CheckpointError if it does not fit.
+  std::function<void(CheckpointReader&, const std::filesystem::path& from)> loadState;
 };
 
 class SceneRunner {
@@ -96,6 +129,9 @@ class SceneRunner {
   SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes = {},
               SceneHooks hooks = {});
 
+  /// Runs to --end-time or --max-steps (counting the steps before a
+  /// checkpoint too). With --resume, first restores the checkpoint; throws
+  /// CheckpointError (a one-line reason) if it does not fit this scene.
   SceneReport run();
 
   /// run.json's common part: parameters, particle counts, steps, wall time,
@@ -112,6 +148,8 @@ class SceneRunner {
   ProbeSet m_probes;
   SceneHooks m_hooks;
   std::filesystem::path m_folder;
+  std::optional<std::uint64_t> m_resumedStep;
+  double m_resumedTime = 0;
 };
 
 /// Linear interpolation of column `column` of rows (time in column 0) at t;

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "Checkpoint.hpp"
 #include "DamBreakOnObstacle.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
@@ -93,12 +94,28 @@ int main(int argc, char** argv) {
     hooks.onBodySample = [&](double t) { bodyOutput->addRow(t, {scene->obstacleState()}); };
     hooks.onFrame = [&](std::size_t frame, double t) { bodyOutput->writeFrame(frame, t, {scene->obstacleState()}); };
   }
+  hooks.saveState = [&](CheckpointWriter& out) {
+    if (scene->world) putBodyStates(out, *scene->world);
+    if (bodyOutput) bodyOutput->save(out);
+  };
+  hooks.loadState = [&](CheckpointReader& in, const std::filesystem::path& from) {
+    if (scene->world) {
+      restoreBodyStates(in, *scene->world);
+      scene->coupling->pushBodyStates();
+    }
+    if (bodyOutput) bodyOutput->restore(in, from);
+  };
   runner.emplace("dam-break-on-obstacle", sim, options, obstacleProbes(*scene, 1e-3), hooks);
   std::printf("dam-break-on-obstacle: %zu fluid particles, %zu boundary particles, dx %.4g m, c0 %.3g m/s, "
               "nu %.3g m^2/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), double(def.particleSpacing),
               double(soundSpeed(sim.parameters().eos)), double(sim.parameters().viscosity), sim.executor().threads());
-  const SceneReport report = runner->run();
+  SceneReport report;
+  try {
+    report = runner->run();
+  } catch (const CheckpointError& e) {
+    return reportBadInput("dam-break-on-obstacle", e.what());
+  }
   if (bodyOutput) bodyOutput->flush();
   const nlohmann::json validation = compareWithKleefsman2005(*scene, report);
   runner->writeSummary({{"validation", validation}}, report);

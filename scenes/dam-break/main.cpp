@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "DamBreak.hpp"
+#include "Checkpoint.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
 
@@ -60,7 +61,12 @@ int main(int argc, char** argv) {
   std::printf("dam-break: %zu fluid particles, %zu boundary particles, a = %.4g m, c0 %.3g m/s, nu %.3g m^2/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), double(scene->columnWidth), double(soundSpeed(sim.parameters().eos)),
               double(sim.parameters().viscosity), sim.executor().threads());
-  const SceneReport report = runner->run();
+  SceneReport report;
+  try {
+    report = runner->run();
+  } catch (const CheckpointError& e) {
+    return reportBadInput("dam-break", e.what());
+  }
 
   nlohmann::json validation;
   std::string verdict = "no reference for this column shape";

@@ -8,6 +8,7 @@
 
 #include "FloatingBox.hpp"
 #include "BodyOutput.hpp"
+#include "Checkpoint.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
 
@@ -85,13 +86,27 @@ int main(int argc, char** argv) {
   hooks.bodyInterval = bodyRate > 0 ? 1.0 / bodyRate : 0.0;
   hooks.onBodySample = [&](double t) { bodyOutput.addRow(t, snapshotsOf(world, sim.bodies())); };
   hooks.onFrame = [&](std::size_t frame, double t) { bodyOutput.writeFrame(frame, t, snapshotsOf(world, sim.bodies())); };
+  hooks.saveState = [&](CheckpointWriter& out) {
+    putBodyStates(out, world);
+    bodyOutput.save(out);
+  };
+  hooks.loadState = [&](CheckpointReader& in, const std::filesystem::path& from) {
+    restoreBodyStates(in, world);
+    scene->coupling->pushBodyStates();
+    bodyOutput.restore(in, from);
+  };
   runner.emplace("floating-box", sim, options, probes, hooks);
 
   std::printf("floating-box: %zu fluid particles, %zu boundary + %zu body particles, %zu box(es) of %.0f kg/m^3, "
               "dx %.4g m, c0 %.3g m/s, %d thread(s)\n",
               sim.fluidCount(), sim.boundary().size(), sim.bodies().size(), world.bodyCount(), double(density),
               double(def.particleSpacing), double(soundSpeed(sim.parameters().eos)), sim.executor().threads());
-  const SceneReport report = runner->run();
+  SceneReport report;
+  try {
+    report = runner->run();
+  } catch (const CheckpointError& e) {
+    return reportBadInput("floating-box", e.what());
+  }
   bodyOutput.flush();
   const double expected = double(density) / 1000.0 * boxSize[2];
   nlohmann::json validation;

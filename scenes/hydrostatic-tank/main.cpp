@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "HydrostaticTank.hpp"
+#include "Checkpoint.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
 
@@ -76,7 +77,12 @@ int main(int argc, char** argv) {
               double(sim.parameters().viscosity), sim.executor().threads());
 
   const double window = std::min(0.25, 0.5 * options.endTime);
-  const SceneReport report = runner->run();
+  SceneReport report;
+  try {
+    report = runner->run();
+  } catch (const CheckpointError& e) {
+    return reportBadInput("hydrostatic-tank", e.what());
+  }
   const HydrostaticRun run = summarizeHydrostaticRun(*tank, report, window);
   const double expected = run.expectedBottomPressure;
   const double bound = 1.5 * expected / (double(sim.parameters().restDensity) * tank->soundSpeed * tank->soundSpeed);
