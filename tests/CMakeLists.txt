@@ -82,3 +82,73 @@ if(SPH_BUILD_SCENES)
     set_tests_properties(bad_input_${scene}_${index} PROPERTIES LABELS unit)
   endforeach()
 endif()
+
+# Stability: checkpoints and determinism, through the scene executables.
+# compare_runs compares two output folders frame by frame (positions matched
+# by particle id, every array, probes.csv, bodies.csv); run_pair.sh makes the
+# two runs (see its header for the modes).
+if(SPH_BUILD_SCENES)
+  add_executable(compare_runs stability/CompareRuns.cpp)
+  target_link_libraries(compare_runs PRIVATE ${VTK_LIBRARIES})
+  set(pair ${CMAKE_CURRENT_SOURCE_DIR}/stability/run_pair.sh)
+  # name|mode|scene|tolerance [m]|processors|extra flags|scene flags
+  set(dam_break "--dx 0.004 --end-time 0.12 --fps 50")
+  set(floating_box "--dx 0.05 --end-time 0.3 --fps 25 --body-rate 100")
+  set(pair_cases
+    "resume_dam_break_wcsph|resume|dam-break|0|1|--checkpoint-every 0.04 --max-steps 500|${dam_break} --threads 1"
+    "resume_dam_break_wcsph_2_threads|resume|dam-break|0|2|--checkpoint-every 0.04 --max-steps 500|${dam_break} --threads 2"
+    "resume_dam_break_dfsph|resume|dam-break|0|1|--checkpoint-every 0.03 --max-steps 40|${dam_break} --solver dfsph --threads 1"
+    "resume_hydrostatic_tank|resume|hydrostatic-tank|0|1|--checkpoint-every 0.05 --max-steps 150|--dx 0.05 --end-time 0.15 --threads 1"
+    "resume_floating_box|resume|floating-box|1e-5|1|--checkpoint-every 0.1 --max-steps 300|${floating_box} --threads 1"
+    "repeat_dam_break_2_threads|repeat|dam-break|0|2||${dam_break} --threads 2"
+    "threads_dam_break_wcsph|threads|dam-break|0|2||${dam_break}"
+    "threads_dam_break_dfsph|threads|dam-break|0|2||${dam_break} --solver dfsph"
+    "threads_floating_box|threads|floating-box|0|2||${floating_box}"
+    "compare_runs_sees_a_perturbation|perturbed|dam-break|0|1|--alpha 0.1001|${dam_break} --threads 1"
+  )
+  foreach(case IN LISTS pair_cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 mode)
+    list(GET parts 2 scene)
+    list(GET parts 3 tolerance)
+    list(GET parts 4 processors)
+    list(GET parts 5 extra)
+    list(GET parts 6 flags)
+    separate_arguments(flags)
+    add_test(NAME stability_${name}
+      COMMAND ${pair} ${mode} $<TARGET_FILE:compare_runs> $<TARGET_FILE:${scene}>
+              ${CMAKE_CURRENT_BINARY_DIR}/stability/${name} ${tolerance} "${extra}" -- ${flags})
+    set_tests_properties(stability_${name} PROPERTIES LABELS stability PROCESSORS ${processors})
+  endforeach()
+
+  # Bad --resume / --checkpoint-every input: one line naming the problem, exit 2.
+  set(fixture ${CMAKE_CURRENT_BINARY_DIR}/stability/bad-resume)
+  add_test(NAME stability_bad_resume_setup
+    COMMAND bash -c "rm -rf '${fixture}' && '$<TARGET_FILE:dam-break>' ${dam_break} --threads 1 --checkpoint-every 0.01 --max-steps 200 --out '${fixture}/good' >/dev/null 2>&1 && mkdir -p '${fixture}/truncated' '${fixture}/flipped' && head -c 3000 '${fixture}/good/checkpoint.bin' >'${fixture}/truncated/checkpoint.bin' && cp '${fixture}/good/checkpoint.bin' '${fixture}/flipped/' && printf X | dd of='${fixture}/flipped/checkpoint.bin' bs=1 seek=5000 conv=notrunc 2>/dev/null")
+  set_tests_properties(stability_bad_resume_setup PROPERTIES LABELS stability FIXTURES_SETUP bad_resume)
+  separate_arguments(dam_break_flags UNIX_COMMAND "${dam_break}")
+  set(bad_resume_cases
+    "missing|dam-break|no checkpoint|--resume ${fixture}/none"
+    "wrong_scene|hydrostatic-tank|belongs to scene dam-break|--resume ${fixture}/good"
+    "other_dx|dam-break|--dx|--resume ${fixture}/good --dx 0.005 --end-time 0.12 --fps 50"
+    "other_solver|dam-break|--solver|--resume ${fixture}/good ${dam_break} --solver dfsph"
+    "truncated|dam-break|truncated|--resume ${fixture}/truncated ${dam_break}"
+    "flipped_byte|dam-break|hash mismatch|--resume ${fixture}/flipped ${dam_break}"
+    "no_output|dam-break|--no-output|--resume ${fixture}/good ${dam_break} --no-output"
+    "checkpoint_no_output|dam-break|--no-output|--checkpoint-every 0.1 --no-output"
+    "checkpoint_zero|dam-break|--checkpoint-every|--checkpoint-every 0"
+  )
+  foreach(case IN LISTS bad_resume_cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 scene)
+    list(GET parts 2 text)
+    list(GET parts 3 flags)
+    separate_arguments(flags)
+    add_test(NAME stability_bad_resume_${name}
+      COMMAND ${check} 2 "${text}" $<TARGET_FILE:${scene}> ${flags} --max-steps 1
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(stability_bad_resume_${name} PROPERTIES LABELS stability FIXTURES_REQUIRED bad_resume)
+  endforeach()
+endif()
