@@ -24,6 +24,7 @@ sph_test_suite(unit_tests unit
   unit/OutputTests.cpp
   unit/ConvexHullTests.cpp
   unit/ParameterChoiceTests.cpp
+  unit/CheckpointTests.cpp
 )
 target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid
@@ -94,12 +95,20 @@ if(SPH_BUILD_SCENES)
   # name|mode|scene|tolerance [m]|processors|extra flags|scene flags
   set(dam_break "--dx 0.004 --end-time 0.12 --fps 50")
   set(floating_box "--dx 0.05 --end-time 0.3 --fps 25 --body-rate 100")
+  # A box 3x as dense as water resting on the floor at the checkpoint:
+  # Bullet's contact cache is not restored (RigidBodyState), so the resumed
+  # run agrees to about 1e-4 m (measured), not bit for bit.
+  set(sinking_box "--dx 0.05 --end-time 0.9 --fps 25 --box-density 3000 --water-depth 0.2")
+  set(obstacle "--dx 0.055 --end-time 0.5 --fps 20")
   set(pair_cases
     "resume_dam_break_wcsph|resume|dam-break|0|1|--checkpoint-every 0.04 --max-steps 500|${dam_break} --threads 1"
     "resume_dam_break_wcsph_2_threads|resume|dam-break|0|2|--checkpoint-every 0.04 --max-steps 500|${dam_break} --threads 2"
     "resume_dam_break_dfsph|resume|dam-break|0|1|--checkpoint-every 0.03 --max-steps 40|${dam_break} --solver dfsph --threads 1"
     "resume_hydrostatic_tank|resume|hydrostatic-tank|0|1|--checkpoint-every 0.05 --max-steps 150|--dx 0.05 --end-time 0.15 --threads 1"
     "resume_floating_box|resume|floating-box|1e-5|1|--checkpoint-every 0.1 --max-steps 300|${floating_box} --threads 1"
+    "resume_floating_box_on_the_floor|resume|floating-box|1e-3|1|--checkpoint-every 0.5 --max-steps 1300|${sinking_box} --threads 1"
+    "resume_dam_break_on_obstacle_static|resume|dam-break-on-obstacle|0|1|--checkpoint-every 0.3 --max-steps 700|${obstacle} --threads 1"
+    "resume_dam_break_on_obstacle_dynamic|resume|dam-break-on-obstacle|1e-5|1|--checkpoint-every 0.3 --max-steps 700|${obstacle} --obstacle dynamic --threads 1"
     "repeat_dam_break_2_threads|repeat|dam-break|0|2||${dam_break} --threads 2"
     "threads_dam_break_wcsph|threads|dam-break|0|2||${dam_break}"
     "threads_dam_break_dfsph|threads|dam-break|0|2||${dam_break} --solver dfsph"
