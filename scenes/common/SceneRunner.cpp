@@ -37,12 +37,14 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--checkpoint-every", o.checkpointEvery,
                  "write <out>/checkpoint.bin, the full state (latest only, atomically), every SECONDS of simulated "
                  "time; continue with --resume")
+      ->type_name("SECONDS")
       ->check(positive())
       ->excludes(noOutput);
   app.add_option("--resume", o.resumeFolder,
                  "continue the run whose checkpoint.bin is in DIR, writing into DIR (or --out): same scene and flags; "
                  "only --end-time, --max-steps (counts all steps), --threads, --out, --checkpoint-every and "
                  "--write-boundary may differ")
+      ->type_name("DIR")
       ->excludes(noOutput);
   app.final_callback([&app, &o] {
     o.parameterRecord = parameterRecord(app);
