@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "DamBreak.hpp"
+#include "Checkpoint.hpp"
 #include "SceneCommandLine.hpp"
 #include "SceneRunner.hpp"
 
@@ -65,7 +66,12 @@ int main(int argc, char** argv) {
               sim.fluidCount(), sim.boundary().size(), double(scene->columnWidth), double(soundSpeed(sim.parameters().eos)),
               double(sim.parameters().viscosity), sim.executor().threads());
   printParameterChoice("dam-break", scene->parameterChoice);
-  const SceneReport report = runner->run();
+  SceneReport report;
+  try {
+    report = runner->run();
+  } catch (const CheckpointError& e) {
+    return reportBadInput("dam-break", e.what());
+  }
 
   nlohmann::json validation;
   std::string verdict = "no reference for this column shape";
