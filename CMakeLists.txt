@@ -5,6 +5,7 @@ option(SPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPH_BUILD_SCENES "Build the scene executables" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
 option(SPH_REAL_DOUBLE "Use double instead of float for the fluid's Real" OFF)
+option(SPH_TRAP_FP_EXCEPTIONS "Tests and scenes stop (SIGFPE) at the first invalid operation, division by zero or overflow" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +25,17 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+if(SPH_TRAP_FP_EXCEPTIONS)
+  add_library(fp_trap OBJECT tools/fp-trap/TrapFloatingPointExceptions.cpp)
+  target_compile_definitions(fp_trap PRIVATE _GNU_SOURCE)
+endif()
+# Links the trap into an executable of a -DSPH_TRAP_FP_EXCEPTIONS=ON build.
+function(sph_trap_fp_exceptions target)
+  if(TARGET fp_trap)
+    target_link_libraries(${target} PRIVATE fp_trap)
+  endif()
+endfunction()
 
 add_subdirectory(sph)
 add_subdirectory(coupling)
