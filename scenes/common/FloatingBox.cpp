@@ -1,5 +1,6 @@
 #include "FloatingBox.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +28,9 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
           "--boxes/--box-size: the boxes do not fit side by side in the tank");
   require(std::abs(def.tiltDegrees) <= 90, "--tilt must lie in [-90, 90] degrees");
 
+  require(def.boxVelocity.allFinite() && def.boxVelocity.norm() <= kMaxBoxSpeed,
+          "--box-velocity must be finite and at most " + std::to_string(int(kMaxBoxSpeed)) + " m/s");
+
   auto scene = std::make_unique<FloatingBox>();
   const int layers = particlesAcross(def.waterDepth, dx);
   scene->waterDepth = Real(layers) * dx;
@@ -37,10 +41,41 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   base.wallViscosity = 0;
   ParameterOverrides overrides = def.overrides;
   if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
+  const Real centreZ = def.boxZ ? *def.boxZ : scene->waterDepth + Real(0.5) * def.boxSize.z() + Real(0.5) * dx;
+  std::vector<Vec3> centres = def.boxPositions;
+  if (centres.empty()) {
+    require(centreZ > 0 && centreZ < def.tank.z(), "--box-z must lie inside the tank");
+    const Real gap = (def.tank.x() - Real(def.boxes) * def.boxSize.x()) / Real(def.boxes + 1);
+    // Bullet keeps bodies dx apart (the contact margin): closer at the start,
+    // it would push them apart at once.
+    require(gap >= dx, "--boxes/--box-size: the boxes would start closer than dx (" + std::to_string(gap) +
+                           " m) to each other or to the walls; use fewer or narrower boxes, or a longer --tank");
+    for (int k = 0; k < def.boxes; ++k)
+      centres.push_back(Vec3(gap + (gap + def.boxSize.x()) * Real(k) + Real(0.5) * def.boxSize.x(),
+                             Real(0.5) * def.tank.y(), centreZ));
+  } else {
+    require(centres.size() <= 64, "box positions: at most 64 boxes");
+    const Vec3 half = Real(0.5) * def.boxSize;
+    for (std::size_t k = 0; k < centres.size(); ++k) {
+      require(((centres[k] - half).array() >= dx).all() && ((centres[k] + half).array() <= def.tank.array() - dx).all(),
+              "box position " + std::to_string(k) + " is not dx inside the tank");
+      for (std::size_t j = 0; j < k; ++j)
+        require(((centres[k] - centres[j]).cwiseAbs().array() >= def.boxSize.array() + dx).any(),
+                "box positions " + std::to_string(j) + " and " + std::to_string(k) + " are closer than dx");
+    }
+  }
+  // The speed of sound must bound the fastest flow: the water's fall over H,
+  // or a box entering it (thrown, or dropped from above the surface).
+  Real impactSpeed = 0;
+  for (const Vec3& c : centres) {
+    const Real drop = std::max(Real(0), c.z() - Real(0.5) * def.boxSize.z() - scene->waterDepth);
+    impactSpeed = std::max(impactSpeed, std::sqrt(def.boxVelocity.squaredNorm() + Real(2 * 9.81) * drop));
+  }
   FlowScales scales;
   scales.particleSpacing = dx;
   scales.height = scene->waterDepth;
   scales.targetDensityError = def.targetDensityError;
+  if (impactSpeed > scales.speedValue()) scales.speed = impactSpeed;
   scene->parameterChoice = chooseParameters(scales, def.eos, def.solver, overrides, base);
   FluidParameters& fluid = scene->parameterChoice.parameters;
   const Real c0 = scene->parameterChoice.soundSpeed;
@@ -51,21 +86,14 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
 
   scene->world = std::make_unique<coupling::RigidBodyWorld>(fluid.gravity);
   scene->world->addTankWalls(scene->tankInner, Real(0.1));
-  const Real centreZ = def.boxZ ? *def.boxZ : scene->waterDepth + Real(0.5) * def.boxSize.z() + Real(0.5) * dx;
-  require(centreZ > 0 && centreZ < def.tank.z(), "--box-z must lie inside the tank");
-  const Real gap = (def.tank.x() - Real(def.boxes) * def.boxSize.x()) / Real(def.boxes + 1);
-  // Bullet keeps bodies dx apart (the contact margin): closer at the start,
-  // it would push them apart at once.
-  require(gap >= dx, "--boxes/--box-size: the boxes would start closer than dx (" + std::to_string(gap) +
-                         " m) to each other or to the walls; use fewer or narrower boxes, or a longer --tank");
-  for (int k = 0; k < def.boxes; ++k) {
+  for (const Vec3& centre : centres) {
     coupling::RigidBodyDef body;
     body.shape = coupling::BoxShape{def.boxSize};
     body.density = def.boxDensity;
     body.dynamic = !def.fixedBoxes;
     body.contactMargin = Real(0.5) * dx;
-    body.position = Vec3(gap + (gap + def.boxSize.x()) * Real(k) + Real(0.5) * def.boxSize.x(), Real(0.5) * def.tank.y(),
-                         centreZ);
+    body.position = centre;
+    body.linearVelocity = def.fixedBoxes ? Vec3::Zero() : def.boxVelocity;
     body.orientation = Eigen::Quaternion<Real>(Eigen::AngleAxis<Real>(def.tiltDegrees * kPi / 180, Vec3::UnitX()));
     scene->world->addBody(body);
   }
@@ -80,6 +108,10 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
                       scene->tankInner.upper + Vec3(margin, margin, c0 * c0 / Real(2 * 9.81))};
   guard.spillHeight = def.tank.z() - margin;  // the rim row of wall particles holds no splash
   guard.maxSpeed = c0;
+  guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  for (std::size_t b = 0; b < (scene->world ? scene->world->bodyCount() : 0); ++b)  // what the bodies can hand the fluid
+    guard.energyInflow += scene->world->mass(b) * (0.5 * double(scene->world->linearVelocity(b).squaredNorm()) +
+                                            9.81 * double(scene->world->position(b).z() - guard.domain.lower.z()));
   scene->simulation.emplace(fluid, water, std::move(walls), guard, Executor(def.threads),
                             coupling::sampleBodies(*scene->world, dx));
   scene->coupling = std::make_unique<coupling::FluidBodyCoupling>(*scene->world, *scene->simulation);

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "sph/ParameterChoice.hpp"
 #include "sph/Simulation.hpp"
@@ -22,6 +23,14 @@ struct FloatingBoxDef {
   std::optional<Real> boxZ;                 ///< centre height at start [m]; default: resting on the surface
   Real tiltDegrees = 0;                     ///< initial rotation about x [deg]
   int boxes = 1;                            ///< several, side by side along x
+  /// Explicit centres of the boxes at the start [m] (stacks, several heights);
+  /// non-empty: replaces `boxes` and `boxZ`. Each box must lie dx inside the
+  /// tank and dx apart from the others.
+  std::vector<Vec3> boxPositions;
+  /// Initial velocity of every box [m/s], |v| <= kMaxBoxSpeed. The speed of
+  /// sound is chosen for the faster of the water's U = sqrt(2 g H) and a
+  /// box's speed on reaching the surface, sqrt(|v|^2 + 2 g drop).
+  Vec3 boxVelocity = Vec3::Zero();
   EosChoice eos = EosChoice::Tait;
   PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
   /// Automatic parameters (H = water depth; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
@@ -34,6 +43,9 @@ struct FloatingBoxDef {
   bool fixedBoxes = false;                  ///< hold the boxes in place (load measurement)
   int threads = 0;
 };
+
+/// The largest initial box speed accepted [m/s].
+inline constexpr Real kMaxBoxSpeed = 30;
 
 struct FloatingBox {
   ParameterChoice parameterChoice;

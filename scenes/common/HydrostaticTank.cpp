@@ -58,6 +58,11 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   const Real margin = fluid.supportRadius();
   guard.domain = Aabb{inner.lower - Vec3::Constant(margin), inner.upper + Vec3(margin, margin, tankHeight)};
   guard.maxSpeed = c0;  // a still tank moving at the speed of sound has blown up
+  // Energy guard: the cubic spline starts at the lattice density, with no
+  // stored elastic energy; Wendland C2 and poly6 start compressed (3.4 %, 1 %)
+  // and their expansion raises the potential energy (measured: +5 % within
+  // 12 steps with Wendland at dx 0.04 m), so they go without it.
+  if (def.kernel == KernelChoice::CubicSpline) guard.maxEnergyGrowth = kSceneEnergyGrowth;
 
   Executor executor(def.threads);
   return HydrostaticTank{Simulation(fluid, water, std::move(boundary), guard, executor), inner, depth, c0,

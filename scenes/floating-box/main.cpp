@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   std::vector<double> boxSize{def.boxSize.x(), def.boxSize.y(), def.boxSize.z()};
   double density = def.boxDensity, depth = def.waterDepth, tilt = 0, boxZ = -1, alpha = def.artificialViscosity;
   int boxes = 1;
+  std::vector<double> boxVelocity{0, 0, 0};
   double bodyRate = 0;
   CLI::App app("floating-box: boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet "
                "bodies act on each other every step. Solver: wcsph (default), dfsph or classic (see --solver).",
@@ -37,6 +38,11 @@ int main(int argc, char** argv) {
   app.add_option("--box-density", density, "box density [kg/m^3], (0, 20000]")->check(positive())->capture_default_str();
   app.add_option("--box-z", boxZ, "height of the box centre above the floor at the start [m] (default: on the surface)")
       ->check(positive());
+  app.add_option("--box-velocity", boxVelocity,
+                 "initial velocity of every box VX VY VZ [m/s], |v| <= " + std::to_string(int(kMaxBoxSpeed)) +
+                     " (the speed of sound is chosen for it)")
+      ->expected(3)
+      ->capture_default_str();
   app.add_option("--tilt", tilt, "initial rotation about the x axis [deg], [-90, 90]")->capture_default_str();
   app.add_option("--boxes", boxes, "number of boxes, side by side along x, [1, 64]")->capture_default_str();
   app.add_option("--alpha", alpha, "artificial viscosity alpha: nu = alpha h c0 / 10")->check(nonNegative())->capture_default_str();
@@ -55,6 +61,7 @@ int main(int argc, char** argv) {
   def.waterDepth = Real(depth);
   def.tiltDegrees = Real(tilt);
   def.boxes = boxes;
+  def.boxVelocity = Vec3(Real(boxVelocity[0]), Real(boxVelocity[1]), Real(boxVelocity[2]));
   def.artificialViscosity = Real(alpha);
   if (boxZ > 0) def.boxZ = Real(boxZ);
   def.eos = eosForSolver(options.solver);

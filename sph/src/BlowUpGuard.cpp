@@ -66,4 +66,16 @@ std::optional<GuardViolation> checkTimeStep(const GuardSettings& settings, Real 
   return std::nullopt;
 }
 
+std::optional<GuardViolation> checkEnergy(const GuardSettings& settings, double energy, double startEnergy) {
+  if (!std::isfinite(settings.maxEnergyGrowth)) return std::nullopt;
+  const double budget = startEnergy + settings.energyInflow;
+  const double limit = (1 + settings.maxEnergyGrowth) * budget;
+  if (!(energy <= limit))
+    return GuardViolation{"energy-growth",
+                          format("the fluid's kinetic + potential energy %.5g J exceeds %.5g J (start %.5g J + inflow "
+                                 "%.3g J, + %.3g %%): the scheme creates energy (too little viscosity?)",
+                                 energy, limit, startEnergy, settings.energyInflow, 100 * settings.maxEnergyGrowth)};
+  return std::nullopt;
+}
+
 }  // namespace sph

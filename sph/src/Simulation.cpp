@@ -73,6 +73,18 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
         if (!m_dynamic.empty()) m_dynamic.finalize(kernels.density, m_parameters.particleSpacing);
       },
       m_kernels);
+  m_startEnergy = mechanicalEnergy();
+}
+
+double Simulation::mechanicalEnergy() const {
+  const auto x = positions();
+  const auto v = velocities();
+  const Vec3d g = m_parameters.gravity.cast<double>();
+  const Vec3d origin = m_guard.domain.lower.cast<double>();
+  double sum = 0;  // one thread, in particle order: the same for every thread count
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sum += 0.5 * v[i].cast<double>().squaredNorm() - g.dot(x[i].cast<double>() - origin);
+  return double(m_mass) * sum;
 }
 
 std::optional<GuardViolation> Simulation::step() {
@@ -150,7 +162,9 @@ std::optional<GuardViolation> Simulation::finishStep(Real dt) {
   ++m_steps;
   ScopedPhaseTimer timer(m_profile, Phase::Guard);
   if (std::isfinite(m_guard.spillHeight)) removeSpilled();
-  return checkKinematics(m_guard, positions(), velocities(), m_fluid.ids(), m_executor);
+  if (auto violation = checkKinematics(m_guard, positions(), velocities(), m_fluid.ids(), m_executor)) return violation;
+  if (std::isfinite(m_guard.maxEnergyGrowth)) return checkEnergy(m_guard, mechanicalEnergy(), m_startEnergy);
+  return std::nullopt;
 }
 
 void Simulation::removeSpilled() {

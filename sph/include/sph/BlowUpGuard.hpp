@@ -4,7 +4,8 @@
 ///
 /// Checks, in this order: non-finite position or velocity, a particle outside
 /// the domain, a speed above the runaway limit, a density outside
-/// (0, maxDensityRatio * rho0], a time step that collapsed below minTimeStep.
+/// (0, maxDensityRatio * rho0], a time step that collapsed below minTimeStep,
+/// and (when set) the fluid's mechanical energy growing beyond its budget.
 
 #include <limits>
 #include <optional>
@@ -27,7 +28,20 @@ struct GuardSettings {
   Real maxSpeed = 100;               ///< runaway speed [m/s]
   Real maxDensityRatio = Real(1.5);  ///< rho / rho0 above this is a blow-up
   Real minTimeStep = Real(1e-7);     ///< [s]
+  /// Energy check, off while infinite. Only gravity, and bodies handing over
+  /// their own energy, drive the flows of these scenes; the fluid's kinetic +
+  /// gravitational energy (potential measured from domain.lower) must stay
+  /// below (1 + maxEnergyGrowth) * (its start value + energyInflow). A scheme
+  /// that creates energy (measured: the dam break with alpha <= 0.05 at dx =
+  /// a/10, +26 % to +140 %, a particle through the wall at alpha <= 0.01) is
+  /// stopped here instead of running on silently wrong.
+  double maxEnergyGrowth = std::numeric_limits<double>::infinity();
+  double energyInflow = 0;  ///< [J]: what bodies can give the fluid (their kinetic + potential energy)
 };
+
+/// The scenes' energy-growth limit (GuardSettings::maxEnergyGrowth): 5 %,
+/// where the held stress runs grow by at most 0.06 % (tests/stability/StressTests.cpp).
+inline constexpr double kSceneEnergyGrowth = 0.05;
 
 /// What went wrong, in one line ("which check, which particle, value, limit").
 struct GuardViolation {
@@ -45,5 +59,8 @@ std::optional<GuardViolation> checkDensity(const GuardSettings& settings, Real r
                                            const Executor& executor);
 
 std::optional<GuardViolation> checkTimeStep(const GuardSettings& settings, Real dt);
+
+/// `energy` and `startEnergy` [J] as in GuardSettings::maxEnergyGrowth.
+std::optional<GuardViolation> checkEnergy(const GuardSettings& settings, double energy, double startEnergy);
 
 }  // namespace sph

@@ -116,6 +116,11 @@ class Simulation {
   std::span<const Real> densities() const { return m_fluid.get(m_density); }
   std::span<const Real> pressures() const { return m_fluid.get(m_pressure); }
   Real particleMass() const { return m_mass; }
+  /// The fluid's kinetic + gravitational energy [J], potential measured from
+  /// the guard domain's lower corner; summed in particle order, in double.
+  double mechanicalEnergy() const;
+  /// mechanicalEnergy() of the fluid as built (the energy guard's reference).
+  double startEnergy() const { return m_startEnergy; }
 
   /// When on, every step also gathers the force the fluid exerts on each
   /// boundary particle (boundaryForces()); off by default, since a scene with
@@ -225,6 +230,7 @@ class Simulation {
   std::vector<Vec3> m_boundaryForces;
   std::uint64_t m_boundaryForcesStep = 0;
 
+  double m_startEnergy = 0;
   std::size_t m_spilled = 0;
   double m_time = 0;
   std::uint64_t m_steps = 0;
