@@ -38,6 +38,11 @@ sph_test_suite(coupling_tests coupling
   coupling/CouplingTests.cpp
 )
 
+# Stress suite: extreme but legal settings at small resolutions (SPH_STRESS_LONG=1: finer, longer).
+sph_test_suite(stress_tests stability
+  stability/StressTests.cpp
+)
+
 # The fluid core must never depend on Bullet or VTK.
 add_test(NAME sph_core_has_no_bullet_or_vtk
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/sph -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsolation.cmake)
@@ -68,6 +73,8 @@ if(SPH_BUILD_SCENES)
     "floating-box|--boxes|--boxes 10 --box-size 0.08 0.3 0.1 --dx 0.04"
     "floating-box|--box-density|--box-density 0"
     "floating-box|--tilt|--tilt 120"
+    "floating-box|--box-velocity|--box-velocity 40 0 0"
+    "floating-box|--box-velocity|--box-velocity 1 0"
     "dam-break|--target-density-error|--target-density-error 0"
     "hydrostatic-tank|--cfl|--cfl 1.5"
     "dam-break|--stiffness|--stiffness 200"
@@ -136,6 +143,15 @@ if(SPH_BUILD_SCENES)
               ${CMAKE_CURRENT_BINARY_DIR}/stability/${name} ${tolerance} "${extra}" -- ${flags})
     set_tests_properties(stability_${name} PROPERTIES LABELS stability PROCESSORS ${processors})
   endforeach()
+
+  # Stress sweep: a fixed subset of tools/stress_sweep.py's random flag combinations;
+  # every run must end held (exit 0), refused (exit 2, one line) or stopped
+  # (exit 3, one-line diagnosis): never a crash, a signal or a hang.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME stability_stress_sweep_subset
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/stress_sweep.py --build-dir ${PROJECT_BINARY_DIR}
+            --count 4 --seed 7 --timeout 120 --check)
+  set_tests_properties(stability_stress_sweep_subset PROPERTIES LABELS stability TIMEOUT 600)
 
   # Bad --resume / --checkpoint-every input: one line naming the problem, exit 2.
   set(fixture ${CMAKE_CURRENT_BINARY_DIR}/stability/bad-resume)
