@@ -62,7 +62,9 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   // stored elastic energy; Wendland C2 and poly6 start compressed (3.4 %, 1 %)
   // and their expansion raises the potential energy (measured: +5 % within
   // 12 steps with Wendland at dx 0.04 m), so they go without it.
-  if (def.kernel == KernelChoice::CubicSpline) guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  // Nor the classic EOS: its tension at the free surface stores energy too
+  // (measured: +8 % in the first step at dx 0.0588 m).
+  if (def.kernel == KernelChoice::CubicSpline && def.eos != EosChoice::Classic) guard.maxEnergyGrowth = kSceneEnergyGrowth;
 
   Executor executor(def.threads);
   return HydrostaticTank{Simulation(fluid, water, std::move(boundary), guard, executor), inner, depth, c0,
