@@ -1,0 +1,466 @@
+#!/usr/bin/env python3
+"""Run time against error: runs the validation scenes at three resolutions with
+each solver, one run after the other, and writes run-time-vs-error.csv, one PNG
+per case (error against wall time, log-log, one line per solver, points
+labelled with dx) and a Markdown table (printed, and saved as
+run-time-vs-error.md) with a line naming the machine.
+
+usage: tools/bench_accuracy.py [--quick] [--cases CASE ...] [--solvers SOLVER ...]
+       [--dx DX ...] [--end-time SECONDS] [--threads 2] [--build build] [--out results/bench] [--timeout SECONDS]
+       [--dry-run] [--estimate QUICK_CSV] [--plot-only]
+Cases: hydrostatic-tank, dam-break, dam-break-on-obstacle, floating-box.
+The scenes must be built (tools/dev bench builds them and runs this script).
+--plot-only redraws the PNGs and the table from an existing CSV in --out.
+PNGs need Debian's python3-vtk9 (and xvfb-run without a display); without
+them the CSV and the table are still written.
+"""
+import argparse
+import csv
+import datetime
+import json
+import math
+import os
+import pathlib
+import platform
+import shutil
+import subprocess
+import sys
+import time
+
+SOLVERS = ["wcsph", "dfsph", "classic"]
+A = 0.05715  # Martin & Moyce column width [m]
+SPHERIC = 0.55  # SPHERIC Test 2 column height [m]
+
+
+def hydrostatic_metrics(run):
+    v = run.get("validation", {})
+    out = {}
+    if "floor_pressure_error" in v:
+        out["floor_pressure_error"] = abs(v["floor_pressure_error"])
+    return out
+
+
+def dam_break_metrics(run):
+    v = run.get("validation", {})
+    return {"front_rms_error_Z": v["front_rms_error_Z"]} if "front_rms_error_Z" in v else {}
+
+
+def obstacle_metrics(run):
+    v = run.get("validation", {})
+    out = {}
+    heights = v.get("height_rms_error_0_2s", {})
+    if heights:
+        out["height_rms_mean_m"] = sum(heights.values()) / len(heights)
+    if "P1" in v and v["P1"].get("measured_peak_pa", 0) > 0:
+        out["p1_peak_error"] = abs(v["P1"]["peak_error"])
+    return out
+
+
+def floating_metrics(run):
+    v = run.get("validation", {})
+    if "archimedes_draft" not in v or not v.get("draft"):
+        return {}
+    expected = v["archimedes_draft"]
+    return {"draft_error": max(abs(d - expected) for d in v["draft"]) / expected}
+
+
+# Each case: scene, resolutions and end time of the default and the quick set,
+# extra flags, how to read its error metrics from run.json (the first is plotted
+# and used for the table's error column), and a note on what they measure.
+CASES = {
+    "hydrostatic-tank": {
+        "scene": "hydrostatic-tank",
+        "dx": [0.04, 0.03, 0.02], "end": 1.5,
+        "quick_dx": [0.08, 0.06, 0.05], "quick_end": 0.6,
+        "fps": 1, "metrics": hydrostatic_metrics,
+        "plots": ["floor_pressure_error", "mean_density_error"],
+        "labels": {"floor_pressure_error": "|floor pressure error| (rel. to rho0 g H)",
+                   "mean_density_error": "mean density error (rel.)"},
+    },
+    "dam-break": {
+        "scene": "dam-break",
+        "dx": [A / 10, A / 15, A / 20], "end": 0.3,
+        "quick_dx": [A / 6, A / 8, A / 10], "quick_end": 0.2,
+        "fps": 5, "metrics": dam_break_metrics,
+        "plots": ["front_rms_error_Z"],
+        "labels": {"front_rms_error_Z": "front RMS error in Z = x/a (Martin & Moyce, T <= 3.4)"},
+    },
+    "dam-break-on-obstacle": {
+        "scene": "dam-break-on-obstacle",
+        "dx": [SPHERIC / 8, SPHERIC / 10, SPHERIC / 15], "end": 2.0,
+        "quick_dx": [SPHERIC / 6, SPHERIC / 7, SPHERIC / 8], "quick_end": 1.0,
+        "fps": 1, "metrics": obstacle_metrics,
+        "plots": ["height_rms_mean_m", "p1_peak_error"],
+        "labels": {"height_rms_mean_m": "mean height RMS error H1-H4 [m] (0-2 s, or the run)",
+                   "p1_peak_error": "|P1 peak error| (rel. to measured)"},
+    },
+    "floating-box": {
+        "scene": "floating-box",
+        "dx": [0.05, 0.04, 0.03], "end": 2.0,
+        "quick_dx": [0.05, 0.045, 0.04], "quick_end": 0.8,
+        "fps": 1, "metrics": floating_metrics,
+        "plots": ["draft_error"],
+        "labels": {"draft_error": "|draft - Archimedes| / Archimedes"},
+    },
+}
+METRICS = ["floor_pressure_error", "front_rms_error_Z", "height_rms_mean_m", "p1_peak_error", "draft_error",
+           "mean_density_error", "max_density_error"]
+COLUMNS = ["case", "solver", "dx", "fluid_particles", "steps", "simulated_time", "wall_seconds",
+           "particle_updates_per_second", "status", "exit_code"] + METRICS + ["process_seconds", "threads"]
+CSV_NAME = "run-time-vs-error.csv"
+MD_NAME = "run-time-vs-error.md"
+COLOURS = {"wcsph": (31, 119, 180), "dfsph": (214, 39, 40), "classic": (44, 160, 44)}
+
+
+def cpu_model():
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def machine_line(threads, set_name, total_seconds):
+    return (f"Measured on {cpu_model()}, {os.cpu_count()} cores, --threads {threads}, "
+            f"{datetime.date.today().isoformat()}, {set_name} set, {total_seconds / 60:.1f} min in all.")
+
+
+def run_one(scene_path, case, solver, dx, end, fps, threads, out_dir, timeout):
+    folder = out_dir / "runs" / case / f"{solver}-dx{dx:.5f}"
+    if folder.exists():
+        shutil.rmtree(folder)
+    folder.mkdir(parents=True)
+    command = [str(scene_path), "--solver", solver, "--dx", repr(dx), "--end-time", repr(end),
+               "--threads", str(threads), "--fps", str(fps), "--out", str(folder)]
+    (folder / "command.txt").write_text(" ".join(command) + "\n")
+    start = time.monotonic()
+    try:
+        with open(folder / "log.txt", "w") as log:
+            code = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT, timeout=timeout).returncode
+    except subprocess.TimeoutExpired:
+        code = None
+    process_seconds = time.monotonic() - start
+    for frame in folder.glob("*.vtp"):  # keep run.json, probes.csv, bodies.csv and the log, not the frames
+        frame.unlink()
+    row = {"case": case, "solver": solver, "dx": f"{dx:.6g}", "process_seconds": f"{process_seconds:.2f}",
+           "threads": str(threads), "exit_code": "" if code is None else str(code)}
+    run_json = folder / "run.json"
+    run = json.loads(run_json.read_text()) if run_json.exists() else None
+    if run:
+        row.update({"fluid_particles": str(run["particles"]["fluid"]), "steps": str(run["steps"]),
+                    "simulated_time": f"{run['simulated_time']:.4g}", "wall_seconds": f"{run['wall_seconds']:.2f}",
+                    "particle_updates_per_second": f"{run['particle_updates_per_second']:.4g}",
+                    "mean_density_error": f"{run['density_error']['mean']:.4g}",
+                    "max_density_error": f"{run['density_error']['max']:.4g}"})
+        for name, value in CASES[case]["metrics"](run).items():
+            row[name] = f"{value:.4g}"
+    last_line = ""
+    try:
+        lines = [l for l in (folder / "log.txt").read_text(errors="replace").splitlines() if l.strip()]
+        last_line = lines[-1] if lines else ""
+    except OSError:
+        pass
+    if code is None:
+        row["status"] = f"timeout after {timeout:g} s"
+    elif code == 0:
+        missing = [m for m in CASES[case]["plots"] if m not in row]
+        row["status"] = "ok" if not missing else "ok, no " + " ".join(missing)
+    elif code == 3 and run and "failure" in run:
+        f = run["failure"]
+        row["status"] = f"blow-up at t = {f['time']:.3g} s (step {f['step']}): {f['check']}"
+    elif code == 2:
+        row["status"] = "bad input: " + last_line
+    else:
+        row["status"] = f"failed with exit code {code}: {last_line}"
+    row["status"] = row["status"].replace("\n", " ")[:200]
+    return row
+
+
+def write_csv(path, rows):
+    tmp = path.with_suffix(".csv.tmp")
+    with open(tmp, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: row.get(k, "") for k in COLUMNS})
+    tmp.replace(path)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def fmt(row, name, scale=1.0, digits=3, suffix=""):
+    value = row.get(name, "")
+    if value == "":
+        return "–"
+    return f"{float(value) * scale:.{digits}g}{suffix}"
+
+
+def markdown_table(rows, header_line):
+    header = ["case", "solver", "dx [m]", "fluid", "steps", "wall [s]", "M updates/s", "error", "mean ρ err",
+              "status"]
+    lines = [header_line, "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        errors = []
+        for name in CASES[row["case"]]["plots"] if row.get("status", "").startswith("ok") else []:
+            if name == "mean_density_error":
+                continue
+            if row.get(name, "") != "":
+                short = {"floor_pressure_error": "floor p", "front_rms_error_Z": "front RMS Z",
+                         "height_rms_mean_m": "H1-4 RMS", "p1_peak_error": "P1 peak",
+                         "draft_error": "draft"}[name]
+                if name == "height_rms_mean_m":
+                    errors.append(f"{short} {float(row[name]):.3f} m")
+                elif name == "front_rms_error_Z":
+                    errors.append(f"{short} {float(row[name]):.3f}")
+                else:
+                    errors.append(f"{short} {100 * float(row[name]):.3g} %")
+        ups = row.get("particle_updates_per_second", "")
+        lines.append("| " + " | ".join([
+            row["case"], row["solver"], f"{float(row['dx']):.4f}", row.get("fluid_particles", "") or "–",
+            row.get("steps", "") or "–", fmt(row, "wall_seconds", digits=4),
+            f"{float(ups) / 1e6:.3g}" if ups else "–", ", ".join(errors) or "–",
+            fmt(row, "mean_density_error", 100, 2, " %"), row.get("status", ""),
+        ]) + " |")
+    return "\n".join(lines)
+
+
+def plot_case(case, rows, png):
+    """Error against wall time, log-log, one line per solver, points labelled with dx: one panel per metric."""
+    import vtk
+
+    metrics = CASES[case]["plots"]
+    width, height = 900 * len(metrics), 650
+    view = vtk.vtkContextView()
+    window = view.GetRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(width, height)
+    view.GetRenderer().SetBackground(1, 1, 1)
+    matrix = vtk.vtkChartMatrix()
+    matrix.SetSize(vtk.vtkVector2i(len(metrics), 1))
+    matrix.SetGutter(vtk.vtkVector2f(70, 70))
+    matrix.SetBorders(80, 70, 30, 60)
+    view.GetScene().AddItem(matrix)
+    labels = []  # (chart, x, y, text, colour)
+    keep = []  # VTK tables must outlive the render
+    for k, metric in enumerate(metrics):
+        chart = matrix.GetChart(vtk.vtkVector2i(k, 0))
+        chart.SetTitle(f"{case}: {CASES[case]['labels'][metric]}")
+        chart.GetTitleProperties().SetFontSize(15)
+        chart.SetShowLegend(True)
+        chart.GetLegend().SetHorizontalAlignment(vtk.vtkChartLegend.RIGHT)
+        chart.GetLegend().SetVerticalAlignment(vtk.vtkChartLegend.TOP)
+        chart.GetLegend().GetLabelProperties().SetFontSize(14)
+        xs, ys = [], []
+        for solver in SOLVERS:
+            points = [(float(r["wall_seconds"]), float(r[metric]), float(r["dx"])) for r in rows
+                      if r["solver"] == solver and r.get("wall_seconds", "") and r.get(metric, "")
+                      and float(r[metric]) > 0 and float(r["wall_seconds"]) > 0 and r["status"].startswith("ok")]
+            if not points:
+                continue
+            points.sort(key=lambda point: -point[2])  # coarse to fine
+            table = vtk.vtkTable()
+            x = vtk.vtkDoubleArray()
+            x.SetName("wall time [s]")
+            y = vtk.vtkDoubleArray()
+            y.SetName(solver)
+            for wall, err, dx in points:
+                x.InsertNextValue(wall)
+                y.InsertNextValue(err)
+                xs.append(wall)
+                ys.append(err)
+                labels.append((chart, wall, err, f"{dx:.4g}", COLOURS[solver]))
+            table.AddColumn(x)
+            table.AddColumn(y)
+            keep.append(table)
+            plot = chart.AddPlot(vtk.vtkChart.LINE if len(points) > 1 else vtk.vtkChart.POINTS)
+            plot.SetInputData(table, 0, 1)
+            plot.SetColor(*COLOURS[solver], 255)
+            plot.SetWidth(2.0)
+            plot.SetMarkerStyle(vtk.vtkPlotPoints.CIRCLE)
+            plot.SetMarkerSize(9)
+        for axis_id, values, name, top in ((vtk.vtkAxis.BOTTOM, xs, "wall time [s]", 0.25),
+                                           (vtk.vtkAxis.LEFT, ys, CASES[case]["labels"][metric].split(" (")[0], 0.6)):
+            axis = chart.GetAxis(axis_id)
+            axis.SetTitle(name)
+            axis.GetTitleProperties().SetFontSize(14)
+            axis.GetLabelProperties().SetFontSize(13)
+            axis.SetLogScale(True)
+            if values:
+                low, high = min(values), max(values)
+                if high <= low * 1.0001:
+                    low, high = low / 2, high * 2
+                span = high / low  # room for the dx labels, and above the points for the legend
+                axis.SetBehavior(vtk.vtkAxis.FIXED)
+                axis.SetUnscaledRange(low / span ** 0.1, high * span ** top)
+        failed = [f"{r['solver']} dx {float(r['dx']):.4g}" for r in rows if not r["status"].startswith("ok")]
+        if not xs:
+            chart.SetTitle(f"{case}: {CASES[case]['labels'][metric]}: no successful run")
+        elif failed:
+            chart.SetTitle(chart.GetTitle() + "\nfailed (not shown): " + ", ".join(failed))
+
+    # dx labels beside the points, drawn after the charts have laid out their axes.
+    class Labels:
+        def Initialize(self, item):
+            return True
+
+        def Paint(self, item, painter):
+            text = painter.GetTextProp()
+            text.SetFontSize(13)
+            text.SetJustificationToLeft()
+            text.SetVerticalJustificationToBottom()
+            for chart, wx, wy, label, colour in labels:
+                ax, ay = chart.GetAxis(vtk.vtkAxis.BOTTOM), chart.GetAxis(vtk.vtkAxis.LEFT)
+
+                def pixel(axis, value, coordinate):
+                    p1, p2 = axis.GetPoint1(), axis.GetPoint2()
+                    lo, hi = axis.GetMinimum(), axis.GetMaximum()  # log10 values when the log scale is active
+                    v = math.log10(value) if axis.GetLogScaleActive() else value
+                    return p1[coordinate] + (v - lo) / (hi - lo) * (p2[coordinate] - p1[coordinate])
+
+                text.SetColor(*(c / 255 for c in colour))
+                painter.DrawString(pixel(ax, wx, 0) + 6, pixel(ay, wy, 1) + 4, f"dx {label}")
+            return True
+
+    item = vtk.vtkPythonItem()
+    painter_object = Labels()
+    item.SetPythonObject(painter_object)
+    view.GetScene().AddItem(item)
+    window.Render()
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(str(png))
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+
+
+def plot_all(out_dir):
+    rows = read_csv(out_dir / CSV_NAME)
+    for case in CASES:
+        case_rows = [r for r in rows if r["case"] == case]
+        if case_rows:
+            png = out_dir / f"{case}.png"
+            plot_case(case, case_rows, png)
+            print(f"bench: wrote {png}", file=sys.stderr)
+
+
+def make_plots(out_dir):
+    """PNGs in a child process (under xvfb-run when there is no display), so a
+    missing VTK or display costs the plots only."""
+    command = [sys.executable, str(pathlib.Path(__file__).resolve()), "--plot-only", "--out", str(out_dir)]
+    if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
+        command = ["xvfb-run", "-a"] + command
+    try:
+        code = subprocess.run(command + ["--in-plot-child"], timeout=300).returncode
+    except subprocess.TimeoutExpired:
+        code = "timeout"
+    if code != 0:
+        print(f"bench: plotting failed ({code}); the CSV and the table are written. PNGs need python3-vtk9 "
+              "(and xvfb-run without a display)", file=sys.stderr)
+
+
+def estimate(plan, build, threads, quick_csv, out_dir):
+    """Estimates each planned run's wall time from the quick set's finest run of
+    the same case and solver: wall scales with fluid particles (from a one-step
+    run of the planned resolution) times steps (end time / dx)."""
+    quick = [r for r in read_csv(quick_csv) if r.get("wall_seconds", "") and r["status"].startswith("ok")]
+    total = 0.0
+    for case, solver, dx, end, _ in plan:
+        known = [r for r in quick if r["case"] == case and r["solver"] == solver]
+        if not known:
+            print(f"{case} {solver} dx {dx:.4g}: no quick run to scale from")
+            continue
+        ref = min(known, key=lambda r: float(r["dx"]))
+        folder = out_dir / "estimate" / case / f"{solver}-dx{dx:.5f}"
+        folder.mkdir(parents=True, exist_ok=True)
+        subprocess.run([str(build / "scenes" / CASES[case]["scene"]), "--solver", solver, "--dx", repr(dx),
+                        "--max-steps", "1", "--threads", str(threads), "--out", str(folder)],
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+        run = json.loads((folder / "run.json").read_text())
+        particles = run["particles"]["fluid"]
+        steps = float(ref["steps"]) * (end / float(ref["simulated_time"])) * (float(ref["dx"]) / dx)
+        wall = float(ref["wall_seconds"]) * (particles * steps) / (float(ref["fluid_particles"]) * float(ref["steps"]))
+        total += wall
+        print(f"{case} {solver} dx {dx:.4g}: {particles} particles, ~{steps:.0f} steps, ~{wall:.0f} s "
+              f"(from dx {float(ref['dx']):.4g}: {ref['wall_seconds']} s)")
+    shutil.rmtree(out_dir / "estimate", ignore_errors=True)
+    print(f"estimated total: {total / 60:.1f} min (plus start-up and plotting)")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="coarser resolutions and shorter end times (minutes)")
+    parser.add_argument("--cases", nargs="+", choices=list(CASES), default=list(CASES))
+    parser.add_argument("--solvers", nargs="+", choices=SOLVERS, default=SOLVERS)
+    parser.add_argument("--dx", type=float, nargs="+", help="resolutions instead of the set's, for every case chosen")
+    parser.add_argument("--end-time", type=float, help="end time [s] instead of the set's, for every case chosen")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--build", default=os.environ.get("SPH_BUILD_DIR", "build"))
+    parser.add_argument("--out", help="output folder (default results/bench, results/bench/quick with --quick)")
+    parser.add_argument("--timeout", type=float, help="seconds after which one run is stopped and recorded as failed")
+    parser.add_argument("--dry-run", action="store_true", help="list the runs only")
+    parser.add_argument("--estimate", metavar="QUICK_CSV",
+                        help="estimate the planned runs' wall times from a quick set's CSV (one step of each run)")
+    parser.add_argument("--plot-only", action="store_true", help="redraw PNGs and table from the CSV in --out")
+    parser.add_argument("--in-plot-child", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    set_name = "quick" if args.quick else "default"
+    out_dir = pathlib.Path(args.out or ("results/bench/quick" if args.quick else "results/bench"))
+
+    if args.plot_only:
+        if args.in_plot_child:
+            plot_all(out_dir)
+        else:
+            make_plots(out_dir)
+            rows = read_csv(out_dir / CSV_NAME)
+            print(markdown_table(rows, f"(table from {out_dir / CSV_NAME})"))
+        return
+
+    plan = []
+    for case in args.cases:
+        c = CASES[case]
+        end = args.end_time or (c["quick_end"] if args.quick else c["end"])
+        for dx in args.dx or (c["quick_dx"] if args.quick else c["dx"]):
+            for solver in args.solvers:
+                plan.append((case, solver, dx, end, c["fps"]))
+    if args.dry_run:
+        for case, solver, dx, end, _ in plan:
+            print(f"{case} --solver {solver} --dx {dx:.6g} --end-time {end:g}")
+        return
+    build = pathlib.Path(args.build)
+    for case in args.cases:
+        if not (build / "scenes" / CASES[case]["scene"]).exists():
+            sys.exit(f"bench: {build / 'scenes' / CASES[case]['scene']} is not built; run tools/dev build first")
+    if args.estimate:
+        estimate(plan, build, args.threads, pathlib.Path(args.estimate), out_dir)
+        return
+    out_dir.mkdir(parents=True, exist_ok=True)
+    print(f"bench: {set_name} set, {len(plan)} runs, --threads {args.threads}, into {out_dir}", file=sys.stderr)
+    rows = []
+    start = time.monotonic()
+    for k, (case, solver, dx, end, fps) in enumerate(plan, 1):
+        row = run_one(build / "scenes" / CASES[case]["scene"], case, solver, dx, end, fps, args.threads, out_dir,
+                      args.timeout)
+        rows.append(row)
+        write_csv(out_dir / CSV_NAME, rows)
+        metrics = " ".join(f"{m} {row[m]}" for m in CASES[case]["plots"] if row.get(m, ""))
+        elapsed = time.monotonic() - start
+        print(f"[{k:2d}/{len(plan)}] {case} {solver} dx {dx:.4g}: {row.get('fluid_particles', '?')} particles, "
+              f"{row.get('steps', '?')} steps, wall {row.get('wall_seconds') or row['process_seconds']} s; "
+              f"{metrics or '-'}; {row['status']} (elapsed {elapsed / 60:.1f} min)", file=sys.stderr, flush=True)
+    total = time.monotonic() - start
+    make_plots(out_dir)
+    table = markdown_table(rows, machine_line(args.threads, set_name, total))
+    (out_dir / MD_NAME).write_text(table + "\n")
+    print(table)
+    print(f"bench: wrote {out_dir / CSV_NAME}, {out_dir / MD_NAME} and one PNG per case", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
