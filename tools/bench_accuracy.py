@@ -87,8 +87,10 @@ CASES = {
     },
     "dam-break-on-obstacle": {
         "scene": "dam-break-on-obstacle",
-        "dx": [SPHERIC / 8, SPHERIC / 10, SPHERIC / 15], "end": 2.0,
-        "quick_dx": [SPHERIC / 6, SPHERIC / 7, SPHERIC / 8], "quick_end": 1.0,
+        # 0.55/5 (DFSPH), 0.55/7 (WCSPH, DFSPH) and 0.55/8 (all three) blow up (left-domain,
+        # runaway-speed) before 1 s; 0.55/6, /10 and /12 ran 1 s with each solver.
+        "dx": [SPHERIC / 10, SPHERIC / 12, SPHERIC / 15], "end": 2.0,
+        "quick_dx": [SPHERIC / 6, SPHERIC / 10], "quick_end": 0.6,
         "fps": 1, "metrics": obstacle_metrics,
         "plots": ["height_rms_mean_m", "p1_peak_error"],
         "labels": {"height_rms_mean_m": "mean height RMS error H1-H4 [m] (0-2 s, or the run)",
@@ -97,7 +99,8 @@ CASES = {
     "floating-box": {
         "scene": "floating-box",
         "dx": [0.05, 0.04, 0.03], "end": 2.0,
-        "quick_dx": [0.05, 0.045, 0.04], "quick_end": 0.8,
+        # dx 0.05 is the coarsest the scene takes (2 dx <= the box's 0.1 m).
+        "quick_dx": [0.05, 0.045, 0.04], "quick_end": 0.6,
         "fps": 1, "metrics": floating_metrics,
         "plots": ["draft_error"],
         "labels": {"draft_error": "|draft - Archimedes| / Archimedes"},
@@ -365,32 +368,47 @@ def make_plots(out_dir):
               "(and xvfb-run without a display)", file=sys.stderr)
 
 
-def estimate(plan, build, threads, quick_csv, out_dir):
-    """Estimates each planned run's wall time from the quick set's finest run of
-    the same case and solver: wall scales with fluid particles (from a one-step
-    run of the planned resolution) times steps (end time / dx)."""
+def short_run(scene, solver, dx, steps, threads, folder):
+    folder.mkdir(parents=True, exist_ok=True)
+    subprocess.run([str(scene), "--solver", solver, "--dx", repr(dx), "--max-steps", str(steps), "--threads",
+                    str(threads), "--fps", "0.001", "--out", str(folder)],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    run = json.loads((folder / "run.json").read_text())
+    return run["particles"]["fluid"], run["wall_seconds"] / max(run["steps"], 1)
+
+
+def estimate(plan, build, threads, quick_csv, out_dir, probe_steps=30):
+    """Estimates each planned run's wall time without running it: its steps
+    from the quick set's finest run of the same case and solver (steps scale
+    with end time / dx), its time per step from a run of probe_steps steps at
+    the planned resolution, corrected by the ratio of the quick run's mean time
+    per step to that of its own first probe_steps steps (DFSPH iterates more
+    once the flow moves)."""
     quick = [r for r in read_csv(quick_csv) if r.get("wall_seconds", "") and r["status"].startswith("ok")]
     total = 0.0
+    ref_probes = {}
+    scratch = out_dir / "estimate"
     for case, solver, dx, end, _ in plan:
         known = [r for r in quick if r["case"] == case and r["solver"] == solver]
         if not known:
             print(f"{case} {solver} dx {dx:.4g}: no quick run to scale from")
             continue
         ref = min(known, key=lambda r: float(r["dx"]))
-        folder = out_dir / "estimate" / case / f"{solver}-dx{dx:.5f}"
-        folder.mkdir(parents=True, exist_ok=True)
-        subprocess.run([str(build / "scenes" / CASES[case]["scene"]), "--solver", solver, "--dx", repr(dx),
-                        "--max-steps", "1", "--threads", str(threads), "--out", str(folder)],
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-        run = json.loads((folder / "run.json").read_text())
-        particles = run["particles"]["fluid"]
+        scene = build / "scenes" / CASES[case]["scene"]
+        if (case, solver) not in ref_probes:
+            ref_probes[case, solver] = short_run(scene, solver, float(ref["dx"]), probe_steps, threads,
+                                                 scratch / "ref")[1]
+        ref_probe = ref_probes[case, solver]
+        particles, probe = short_run(scene, solver, dx, probe_steps, threads, scratch / "run")
+        factor = float(ref["wall_seconds"]) / float(ref["steps"]) / ref_probe
         steps = float(ref["steps"]) * (end / float(ref["simulated_time"])) * (float(ref["dx"]) / dx)
-        wall = float(ref["wall_seconds"]) * (particles * steps) / (float(ref["fluid_particles"]) * float(ref["steps"]))
+        wall = steps * probe * factor
         total += wall
-        print(f"{case} {solver} dx {dx:.4g}: {particles} particles, ~{steps:.0f} steps, ~{wall:.0f} s "
-              f"(from dx {float(ref['dx']):.4g}: {ref['wall_seconds']} s)")
-    shutil.rmtree(out_dir / "estimate", ignore_errors=True)
-    print(f"estimated total: {total / 60:.1f} min (plus start-up and plotting)")
+        print(f"{case} {solver} dx {dx:.4g}: {particles} particles, ~{steps:.0f} steps, {1000 * probe:.1f} ms per "
+              f"step over the first {probe_steps} (x {factor:.2f} from the quick run): ~{wall:.0f} s", flush=True)
+    shutil.rmtree(scratch, ignore_errors=True)
+    print(f"estimated total: {total / 60:.1f} min (plus start-up and plotting); load average now "
+          f"{os.getloadavg()[0]:.1f}")
 
 
 def main():
