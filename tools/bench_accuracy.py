@@ -368,47 +368,43 @@ def make_plots(out_dir):
               "(and xvfb-run without a display)", file=sys.stderr)
 
 
-def short_run(scene, solver, dx, steps, threads, folder):
-    folder.mkdir(parents=True, exist_ok=True)
-    subprocess.run([str(scene), "--solver", solver, "--dx", repr(dx), "--max-steps", str(steps), "--threads",
-                    str(threads), "--fps", "0.001", "--out", str(folder)],
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-    run = json.loads((folder / "run.json").read_text())
-    return run["particles"]["fluid"], run["wall_seconds"] / max(run["steps"], 1)
-
-
-def estimate(plan, build, threads, quick_csv, out_dir, probe_steps=30):
-    """Estimates each planned run's wall time without running it: its steps
-    from the quick set's finest run of the same case and solver (steps scale
-    with end time / dx), its time per step from a run of probe_steps steps at
-    the planned resolution, corrected by the ratio of the quick run's mean time
-    per step to that of its own first probe_steps steps (DFSPH iterates more
-    once the flow moves)."""
+def estimate(plan, build, threads, quick_csv, out_dir):
+    """Estimates the planned runs without running them: fluid particles from a
+    one-step run, steps from the quick set's finest run of the same case and
+    solver (steps scale with end time / dx), and wall time at each solver's
+    particle-updates per second over the whole quick set (DFSPH's include its
+    iterations). Timings, and so this, hold only for the load the quick set saw."""
     quick = [r for r in read_csv(quick_csv) if r.get("wall_seconds", "") and r["status"].startswith("ok")]
-    total = 0.0
-    ref_probes = {}
+    rate = {}
+    for solver in SOLVERS:
+        mine = [r for r in quick if r["solver"] == solver]
+        wall = sum(float(r["wall_seconds"]) for r in mine)
+        if wall > 0:
+            rate[solver] = sum(float(r["fluid_particles"]) * float(r["steps"]) for r in mine) / wall
+    total, updates = 0.0, {}
     scratch = out_dir / "estimate"
     for case, solver, dx, end, _ in plan:
         known = [r for r in quick if r["case"] == case and r["solver"] == solver]
-        if not known:
+        if not known or solver not in rate:
             print(f"{case} {solver} dx {dx:.4g}: no quick run to scale from")
             continue
         ref = min(known, key=lambda r: float(r["dx"]))
-        scene = build / "scenes" / CASES[case]["scene"]
-        if (case, solver) not in ref_probes:
-            ref_probes[case, solver] = short_run(scene, solver, float(ref["dx"]), probe_steps, threads,
-                                                 scratch / "ref")[1]
-        ref_probe = ref_probes[case, solver]
-        particles, probe = short_run(scene, solver, dx, probe_steps, threads, scratch / "run")
-        factor = float(ref["wall_seconds"]) / float(ref["steps"]) / ref_probe
+        folder = scratch / case / f"{solver}-dx{dx:.5f}"
+        folder.mkdir(parents=True, exist_ok=True)
+        subprocess.run([str(build / "scenes" / CASES[case]["scene"]), "--solver", solver, "--dx", repr(dx),
+                        "--max-steps", "1", "--threads", str(threads), "--fps", "0.001", "--out", str(folder)],
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+        particles = json.loads((folder / "run.json").read_text())["particles"]["fluid"]
         steps = float(ref["steps"]) * (end / float(ref["simulated_time"])) * (float(ref["dx"]) / dx)
-        wall = steps * probe * factor
+        wall = particles * steps / rate[solver]
+        updates[solver] = updates.get(solver, 0.0) + particles * steps
         total += wall
-        print(f"{case} {solver} dx {dx:.4g}: {particles} particles, ~{steps:.0f} steps, {1000 * probe:.1f} ms per "
-              f"step over the first {probe_steps} (x {factor:.2f} from the quick run): ~{wall:.0f} s", flush=True)
+        print(f"{case} {solver} dx {dx:.4g}: {particles} particles, ~{steps:.0f} steps, ~{wall:.0f} s", flush=True)
     shutil.rmtree(scratch, ignore_errors=True)
-    print(f"estimated total: {total / 60:.1f} min (plus start-up and plotting); load average now "
-          f"{os.getloadavg()[0]:.1f}")
+    for solver, u in updates.items():
+        print(f"{solver}: {u / 1e6:.0f} M particle-updates at the quick set's {rate[solver] / 1e6:.3g} M/s: "
+              f"~{u / rate[solver] / 60:.1f} min")
+    print(f"estimated total: {total / 60:.1f} min (plus start-up and plotting)")
 
 
 def main():
@@ -424,11 +420,11 @@ def main():
     parser.add_argument("--timeout", type=float, help="seconds after which one run is stopped and recorded as failed")
     parser.add_argument("--dry-run", action="store_true", help="list the runs only")
     parser.add_argument("--estimate", metavar="QUICK_CSV",
-                        help="estimate the planned runs' wall times from a quick set's CSV (one step of each run)")
+                        help="estimate the planned runs' wall times from a quick set's CSV (steps and throughput)")
     parser.add_argument("--plot-only", action="store_true", help="redraw PNGs and table from the CSV in --out")
     parser.add_argument("--in-plot-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    set_name = "quick" if args.quick else "default"
+    set_name = ("quick" if args.quick else "default") + (" (with --dx/--end-time)" if args.dx or args.end_time else "")
     out_dir = pathlib.Path(args.out or ("results/bench/quick" if args.quick else "results/bench"))
 
     if args.plot_only:
