@@ -145,6 +145,19 @@ if(SPH_BUILD_SCENES)
     set_tests_properties(stability_${name} PROPERTIES LABELS stability PROCESSORS ${processors})
   endforeach()
 
+  # The guard stops a run that goes wrong with exit code 3 and one diagnosis
+  # line, and what was written stays valid: too little viscosity (the energy
+  # check) and a speed of sound below the flow's (the runaway-speed check).
+  set(blow_up ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_blow_up.sh)
+  add_test(NAME stability_blow_up_keeps_output_dam_break_no_viscosity
+    COMMAND ${blow_up} ${CMAKE_CURRENT_BINARY_DIR}/stability/blow-up-dam-break
+            $<TARGET_FILE:dam-break> --dx 0.005715 --alpha 0 --threads 1 --fps 100)
+  add_test(NAME stability_blow_up_keeps_output_tank_slow_sound
+    COMMAND ${blow_up} ${CMAKE_CURRENT_BINARY_DIR}/stability/blow-up-tank
+            $<TARGET_FILE:hydrostatic-tank> --dx 0.05 --sound-speed 1.5 --alpha 0.1 --threads 1 --fps 100)
+  set_tests_properties(stability_blow_up_keeps_output_dam_break_no_viscosity stability_blow_up_keeps_output_tank_slow_sound
+    PROPERTIES LABELS stability)
+
   # Stress sweep: a fixed subset of tools/stress_sweep.py's random flag combinations;
   # every run must end held (exit 0), refused (exit 2, one line) or stopped
   # (exit 3, one-line diagnosis): never a crash, a signal or a hang.

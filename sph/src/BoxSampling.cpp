@@ -9,7 +9,8 @@ int particlesAcross(Real length, Real dx) { return std::max(1, static_cast<int>(
 
 std::vector<Vec3> sampleFluidBlock(const Aabb& box, Real dx) {
   const Vec3 size = box.size();
-  const int nx = particlesAcross(size.x(), dx), ny = particlesAcross(size.y(), dx), nz = particlesAcross(size.z(), dx);
+  auto fitting = [dx](Real length) { return std::max(1, static_cast<int>(std::floor(length / dx + Real(0.01)))); };
+  const int nx = fitting(size.x()), ny = fitting(size.y()), nz = fitting(size.z());
   std::vector<Vec3> points;
   points.reserve(static_cast<std::size_t>(nx) * ny * nz);
   for (int k = 0; k < nz; ++k)

@@ -39,6 +39,22 @@ TEST(BoxSampling, BoxSurfaceHasOnlySurfaceParticles) {
   for (const auto& p : points) EXPECT_TRUE(box.contains(p));
 }
 
+TEST(FluidBlock, NeverStartsCloserThanHalfASpacingToItsFaces) {
+  // Given a block 21.8 spacings wide (SPHERIC's 1 m tank at dx = 0.55/12):
+  // 22 particles would overshoot its far face by 0.2 dx
+  const Real dx = Real(0.55 / 12);
+  const Aabb box{Vec3::Zero(), Vec3(Real(1.0), Real(21.0) * dx, Real(0.3))};
+  const auto points = sampleFluidBlock(box, dx);
+  // Then every particle keeps dx/2 from each face (walls there would kick it)
+  for (const Vec3& x : points) {
+    EXPECT_GE((x - box.lower).minCoeff(), Real(0.4999) * dx) << x.transpose();
+    EXPECT_GE((box.upper - x).minCoeff(), Real(0.4999) * dx) << x.transpose();
+  }
+  // and holds the whole spacings that fit: 21 x 21 (round-off in the exactly
+  // fitting axis forgiven) x 6 (0.3 m = 6.5 dx)
+  EXPECT_EQ(points.size(), 21u * 21u * 6u);
+}
+
 class RestingBlock : public ::testing::TestWithParam<KernelChoice> {};
 
 TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {

@@ -19,8 +19,11 @@ namespace sph {
 /// Number of particles of spacing dx across a length (at least 1).
 int particlesAcross(Real length, Real dx);
 
-/// Fluid particles on the lattice (i + 1/2) dx inside `box`, with
-/// particlesAcross() per axis, starting at box.lower.
+/// Fluid particles on the lattice (i + 1/2) dx inside `box`, starting at
+/// box.lower: as many per axis as fit whole (a box 21.8 dx long holds 21, so
+/// that no particle starts closer than dx/2 to a wall at the box's face, where
+/// the wall's repulsion would kick it; 1 % of a spacing is forgiven for
+/// round-off), at least 1.
 std::vector<Vec3> sampleFluidBlock(const Aabb& box, Real dx);
 
 /// One boundary layer for an open-top tank whose inner surface is `inner`
