@@ -68,6 +68,9 @@ void Simulation::computeDfsphFactors() {
   Real* alpha = m_fluid.get(m_factor).data();
   const Real m = m_mass, rho0 = m_parameters.restDensity;
   const auto views = boundaryViews();
+  m_dfsphGradients[0].resize(m_fluidNeighbors.pairCount());
+  for (std::size_t k = 0; k < views.size(); ++k)
+    m_dfsphGradients[1 + k].resize(views[k].neighbors ? views[k].neighbors->pairCount() : 0);
   std::visit(
       [&](const auto& kernels) {
         const auto& gradW = kernels.gradient;
@@ -75,17 +78,24 @@ void Simulation::computeDfsphFactors() {
           const Vec3 xi = x[i];
           Vec3 sum = Vec3::Zero();
           Real squares = 0;
+          Vec3* fluidGradients = m_dfsphGradients[0].data() + m_fluidNeighbors.offsets[i];
           for (const std::uint32_t j : m_fluidNeighbors.of(i)) {
             const Vec3 rij = xi - x[j];
-            const Vec3 g = m * gradW.gradient(rij, rij.norm());
+            const Vec3 gradient = gradW.gradient(rij, rij.norm());
+            *fluidGradients++ = gradient;
+            const Vec3 g = m * gradient;
             sum += g;
             squares += g.squaredNorm();
           }
-          for (const BoundaryView& view : views) {
+          for (std::size_t k = 0; k < views.size(); ++k) {
+            const BoundaryView& view = views[k];
             if (!view.neighbors) continue;
+            Vec3* boundaryGradients = m_dfsphGradients[1 + k].data() + view.neighbors->offsets[i];
             for (const std::uint32_t b : view.neighbors->of(i)) {
               const Vec3 rib = xi - view.x[b];
-              sum += (rho0 * view.psi[b]) * gradW.gradient(rib, rib.norm());
+              const Vec3 gradient = gradW.gradient(rib, rib.norm());
+              *boundaryGradients++ = gradient;
+              sum += (rho0 * view.psi[b]) * gradient;
             }
           }
           const Real denominator = sum.squaredNorm() + squares;
@@ -100,35 +110,25 @@ void Simulation::computeDfsphFactors() {
 }
 
 void Simulation::applyPressureImpulse(FieldId<Real> impulse, FieldId<Real> total) {
-  const Vec3* x = positions().data();
   Vec3* v = m_fluid.get(m_velocity).data();
   const Real* rho = densities().data();
   const Real* s = m_fluid.get(impulse).data();
   const Real m = m_mass, rho0 = m_parameters.restDensity;
   const auto views = boundaryViews();
-  std::visit(
-      [&](const auto& kernels) {
-        const auto& gradW = kernels.gradient;
-        m_executor.forEach(m_fluid.size(), [&](std::size_t i) {
-          const Vec3 xi = x[i];
-          const Real si = s[i] / rho[i];
-          Vec3 dv = Vec3::Zero();
-          for (const std::uint32_t j : m_fluidNeighbors.of(i)) {
-            const Vec3 rij = xi - x[j];
-            dv += (m * (si + s[j] / rho[j])) * gradW.gradient(rij, rij.norm());
-          }
-          if (si != Real(0))
-            for (const BoundaryView& view : views) {
-              if (!view.neighbors) continue;
-              for (const std::uint32_t b : view.neighbors->of(i)) {
-                const Vec3 rib = xi - view.x[b];
-                dv += (rho0 * view.psi[b] * si) * gradW.gradient(rib, rib.norm());
-              }
-            }
-          v[i] -= dv;
-        });
-      },
-      m_kernels);
+  m_executor.forEach(m_fluid.size(), [&](std::size_t i) {
+    const Real si = s[i] / rho[i];
+    Vec3 dv = Vec3::Zero();
+    const Vec3* fluidGradients = m_dfsphGradients[0].data() + m_fluidNeighbors.offsets[i];
+    for (const std::uint32_t j : m_fluidNeighbors.of(i)) dv += (m * (si + s[j] / rho[j])) * *fluidGradients++;
+    if (si != Real(0))
+      for (std::size_t k = 0; k < views.size(); ++k) {
+        const BoundaryView& view = views[k];
+        if (!view.neighbors) continue;
+        const Vec3* boundaryGradients = m_dfsphGradients[1 + k].data() + view.neighbors->offsets[i];
+        for (const std::uint32_t b : view.neighbors->of(i)) dv += (rho0 * view.psi[b] * si) * *boundaryGradients++;
+      }
+    v[i] -= dv;
+  });
   // The step's sum of s; kept in the caller's units (see correctDensity).
   Real* sum = m_fluid.get(total).data();
   m_executor.forEach(m_fluid.size(), [&](std::size_t i) { sum[i] += s[i]; });
@@ -136,22 +136,22 @@ void Simulation::applyPressureImpulse(FieldId<Real> impulse, FieldId<Real> total
 
 namespace {
 
-/// D rho_i / Dt = sum_j m (v_i - v_j) . grad W_ij + sum_b rho0 psi_b (v_i - v_b) . grad W_ib
-template <class Gradient, class Views>
-Real densityRate(std::size_t i, const Vec3* x, const Vec3* v, Real m, Real rho0, const NeighborList& fluid,
-                 const Views& views, const Gradient& gradW) {
-  const Vec3 xi = x[i], vi = v[i];
+/// D rho_i / Dt = sum_j m (v_i - v_j) . grad W_ij + sum_b rho0 psi_b (v_i - v_b) . grad W_ib,
+/// with the step's gradients (fluid pairs first, then each boundary set's).
+template <class Views>
+Real densityRate(std::size_t i, const Vec3* v, Real m, Real rho0, const NeighborList& fluid, const Views& views,
+                 const std::array<std::vector<Vec3>, 3>& gradients) {
+  const Vec3 vi = v[i];
   Real rate = 0;
-  for (const std::uint32_t j : fluid.of(i)) {
-    const Vec3 rij = xi - x[j];
-    rate += m * (vi - v[j]).dot(gradW.gradient(rij, rij.norm()));
-  }
-  for (const auto& view : views) {
+  const Vec3* fluidGradients = gradients[0].data() + fluid.offsets[i];
+  for (const std::uint32_t j : fluid.of(i)) rate += m * (vi - v[j]).dot(*fluidGradients++);
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const auto& view = views[k];
     if (!view.neighbors) continue;
+    const Vec3* boundaryGradients = gradients[1 + k].data() + view.neighbors->offsets[i];
     for (const std::uint32_t b : view.neighbors->of(i)) {
-      const Vec3 rib = xi - view.x[b];
       const Vec3 relative = view.v ? Vec3(vi - view.v[b]) : vi;
-      rate += rho0 * view.psi[b] * relative.dot(gradW.gradient(rib, rib.norm()));
+      rate += rho0 * view.psi[b] * relative.dot(*boundaryGradients++);
     }
   }
   return rate;
@@ -163,7 +163,6 @@ std::pair<int, double> Simulation::correctDensity(Real dt) {
   ScopedPhaseTimer timer(m_profile, Phase::Pressure);
   const auto& settings = m_parameters.dfsph;
   const Real m = m_mass, rho0 = m_parameters.restDensity;
-  const Vec3* x = positions().data();
   const Vec3* v = velocities().data();
   const Real* rho = densities().data();
   const Real* alpha = m_fluid.get(m_factor).data();
@@ -185,18 +184,14 @@ std::pair<int, double> Simulation::correctDensity(Real dt) {
   int iterations = 0;
   double mean = 0;
   for (;; ++iterations) {
-    std::visit(
-        [&](const auto& kernels) {
-          m_executor.forEach(n, [&](std::size_t i) {
-            const Real predicted = rho[i] + dt * densityRate(i, x, v, m, rho0, m_fluidNeighbors, views, kernels.gradient);
-            const Real e = predicted - rho0;
-            error[i] = std::max(e, Real(0));  // compression only: free surfaces may expand
-            // An expanding particle gives back pressure, but never more than
-            // it has: the pressure stays >= 0 (no tension at free surfaces).
-            s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
-          });
-        },
-        m_kernels);
+    m_executor.forEach(n, [&](std::size_t i) {
+      const Real predicted = rho[i] + dt * densityRate(i, v, m, rho0, m_fluidNeighbors, views, m_dfsphGradients);
+      const Real e = predicted - rho0;
+      error[i] = std::max(e, Real(0));  // compression only: free surfaces may expand
+      // An expanding particle gives back pressure, but never more than
+      // it has: the pressure stays >= 0 (no tension at free surfaces).
+      s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
+    });
     mean = deterministicMean(m_executor, error) / rho0;
     if ((iterations >= settings.minIterations && mean <= settings.densityTolerance) ||
         iterations >= settings.maxIterations)
@@ -212,7 +207,6 @@ std::pair<int, double> Simulation::correctDivergence(Real dt) {
   ScopedPhaseTimer timer(m_profile, Phase::Pressure);
   const auto& settings = m_parameters.dfsph;
   const Real m = m_mass, rho0 = m_parameters.restDensity;
-  const Vec3* x = positions().data();
   const Vec3* v = velocities().data();
   const Real* alpha = m_fluid.get(m_factor).data();
   Real* s = m_fluid.get(m_impulse).data();
@@ -238,15 +232,11 @@ std::pair<int, double> Simulation::correctDivergence(Real dt) {
   int iterations = 0;
   double mean = 0;
   for (;; ++iterations) {
-    std::visit(
-        [&](const auto& kernels) {
-          m_executor.forEach(n, [&](std::size_t i) {
-            const Real rate = full(i) ? densityRate(i, x, v, m, rho0, m_fluidNeighbors, views, kernels.gradient) : Real(0);
-            error[i] = dt * std::max(rate, Real(0));
-            s[i] = std::max(omega * alpha[i] * rate, -kappa[i]);  // as in correctDensity: pressure stays >= 0
-          });
-        },
-        m_kernels);
+    m_executor.forEach(n, [&](std::size_t i) {
+      const Real rate = full(i) ? densityRate(i, v, m, rho0, m_fluidNeighbors, views, m_dfsphGradients) : Real(0);
+      error[i] = dt * std::max(rate, Real(0));
+      s[i] = std::max(omega * alpha[i] * rate, -kappa[i]);  // as in correctDensity: pressure stays >= 0
+    });
     mean = deterministicMean(m_executor, error) / rho0;
     if (mean <= settings.divergenceTolerance || iterations >= settings.maxIterations) break;
     applyPressureImpulse(m_impulse, m_divergenceImpulse);

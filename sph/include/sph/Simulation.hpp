@@ -214,6 +214,11 @@ class Simulation {
   // each solve (divergence with last step's dt, density with this one's).
   FieldId<Real> m_factor, m_impulse, m_densityImpulse, m_divergenceImpulse;
   SolverStats m_stats;
+  /// DFSPH: grad W of every neighbour pair of the step (fluid-fluid,
+  /// fluid-static, fluid-body), in the neighbour lists' order. The solves'
+  /// iterations move velocities only, so the factors pass computes them once
+  /// and every iteration reads them instead of evaluating the kernel again.
+  std::array<std::vector<Vec3>, 3> m_dfsphGradients;
   Real m_divergenceDt = 0;  ///< the dt the step's divergence solve used
 
   StaticBoundary m_boundary;
