@@ -29,8 +29,9 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
   app.add_option("--max-steps", o.maxSteps, "stop after this many steps (0: no limit)")->capture_default_str();
   app.add_option("--solver", o.solver,
                  "wcsph (Tait EOS; the default), dfsph (incompressible, Bender & Koschier 2017: 10x lower density "
-                 "error, larger steps; on dam-break-on-obstacle 1.1x faster but with noisier impact pressures, "
-                 "see README) or classic (p = k (rho - rho0))")
+                 "error and 1.6-4.6x less wall time in every scene, but each scene's own error is larger: dam-break "
+                 "front, still-water floor load, floating draft, SPHERIC impact pressure P1; so wcsph stays the "
+                 "default; see README) or classic (p = k (rho - rho0))")
       ->check(CLI::IsMember({"dfsph", "wcsph", "classic"}))
       ->capture_default_str();
   addParameterOptions(app, o.parameters);
