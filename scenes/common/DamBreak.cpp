@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "SceneRunner.hpp"
+#include "ParameterFlags.hpp"
 #include "sph/BoxSampling.hpp"
 
 namespace sph::scenes {
@@ -33,13 +34,8 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
 
   FluidParameters base;
   base.wallViscosity = def.wallViscosity;
-  ParameterOverrides overrides = def.overrides;
-  if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
-  FlowScales scales;
-  scales.particleSpacing = dx;
-  scales.height = height;
-  scales.targetDensityError = def.targetDensityError;
-  ParameterChoice choice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  ParameterChoice choice = chooseSceneParameters(dx, height, def.targetDensityError, def.overrides,
+                                                 def.artificialViscosity, def.eos, def.solver, base);
   const FluidParameters& fluid = choice.parameters;
   const Real c0 = choice.soundSpeed;
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ParameterFlags.hpp"
 #include "sph/BoxSampling.hpp"
 
 namespace sph::scenes {
@@ -129,13 +130,8 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
   require(def.targetDensityError > 0, "--target-density-error must be positive");
   FluidParameters base;
   base.wallViscosity = def.wallViscosity;
-  ParameterOverrides overrides = def.overrides;
-  if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
-  FlowScales scales;
-  scales.particleSpacing = dx;
-  scales.height = def.column.z();
-  scales.targetDensityError = def.targetDensityError;
-  ParameterChoice choice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  ParameterChoice choice = chooseSceneParameters(dx, def.column.z(), def.targetDensityError, def.overrides,
+                                                 def.artificialViscosity, def.eos, def.solver, base);
   const FluidParameters& fluid = choice.parameters;
   const Real c0 = choice.soundSpeed;
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ParameterFlags.hpp"
 #include "sph/BoxSampling.hpp"
 #include "sph/FluidSampler.hpp"
 
@@ -39,8 +40,6 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   require(def.targetDensityError > 0, "--target-density-error must be positive");
   FluidParameters base;
   base.wallViscosity = 0;
-  ParameterOverrides overrides = def.overrides;
-  if (!overrides.alpha) overrides.alpha = def.artificialViscosity;
   const Real centreZ = def.boxZ ? *def.boxZ : scene->waterDepth + Real(0.5) * def.boxSize.z() + Real(0.5) * dx;
   std::vector<Vec3> centres = def.boxPositions;
   if (centres.empty()) {
@@ -71,12 +70,10 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
     const Real drop = std::max(Real(0), c.z() - Real(0.5) * def.boxSize.z() - scene->waterDepth);
     impactSpeed = std::max(impactSpeed, std::sqrt(def.boxVelocity.squaredNorm() + Real(2 * 9.81) * drop));
   }
-  FlowScales scales;
-  scales.particleSpacing = dx;
-  scales.height = scene->waterDepth;
-  scales.targetDensityError = def.targetDensityError;
-  if (impactSpeed > scales.speedValue()) scales.speed = impactSpeed;
-  scene->parameterChoice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  const Real waterSpeed = std::sqrt(Real(2 * 9.81) * scene->waterDepth);
+  scene->parameterChoice = chooseSceneParameters(
+      dx, scene->waterDepth, def.targetDensityError, def.overrides, def.artificialViscosity, def.eos, def.solver, base,
+      impactSpeed > waterSpeed ? std::optional<Real>(impactSpeed) : std::nullopt);
   FluidParameters& fluid = scene->parameterChoice.parameters;
   const Real c0 = scene->parameterChoice.soundSpeed;
   require(def.timeStepScale > 0 && def.timeStepScale * fluid.timeStep.cfl <= 1 && def.timeStepScale * fluid.timeStep.force <= 1,

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ParameterFlags.hpp"
 #include "sph/BoxSampling.hpp"
 
 namespace sph::scenes {
@@ -36,15 +37,10 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
 
   FluidParameters base;
   base.kernel = def.kernel;
-  ParameterOverrides overrides = def.overrides;
-  if (!overrides.alpha)
-    overrides.alpha = def.artificialViscosity ? *def.artificialViscosity
-                                              : Real(def.solver == PressureSolver::Dfsph ? 0.1 : 1.0);
-  FlowScales scales;
-  scales.particleSpacing = dx;
-  scales.height = depth;
-  scales.targetDensityError = def.targetDensityError;
-  ParameterChoice choice = chooseParameters(scales, def.eos, def.solver, overrides, base);
+  const Real alpha =
+      def.artificialViscosity ? *def.artificialViscosity : Real(def.solver == PressureSolver::Dfsph ? 0.1 : 1.0);
+  ParameterChoice choice =
+      chooseSceneParameters(dx, depth, def.targetDensityError, def.overrides, alpha, def.eos, def.solver, base);
   const FluidParameters& fluid = choice.parameters;
   const Real c0 = choice.soundSpeed;
 

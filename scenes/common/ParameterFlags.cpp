@@ -50,6 +50,18 @@ void addParameterOptions(CLI::App& app, ParameterFlags& f) {
       ->check(CLI::Range(1e-9, 0.1));
 }
 
+ParameterChoice chooseSceneParameters(Real dx, Real height, Real targetDensityError, ParameterOverrides overrides,
+                                      Real sceneAlpha, EosChoice eos, PressureSolver solver, FluidParameters base,
+                                      std::optional<Real> speed) {
+  if (!overrides.alpha) overrides.alpha = sceneAlpha;
+  FlowScales scales;
+  scales.particleSpacing = dx;
+  scales.height = height;
+  scales.speed = speed;
+  scales.targetDensityError = targetDensityError;
+  return chooseParameters(scales, eos, solver, overrides, base);
+}
+
 std::string checkParameterFlags(const ParameterFlags& f, const std::string& solver) {
   if (f.soundSpeed && f.stiffness) return "--sound-speed and --stiffness both set the speed of sound; give one";
   if (f.stiffness && solver != "classic") return "--stiffness is the classic EOS's: it needs --solver classic";

@@ -29,6 +29,13 @@ struct ParameterFlags {
 
 void addParameterOptions(CLI::App& app, ParameterFlags& flags);
 
+/// A scene builder's parameter choice: FlowScales from dx, the scene's height
+/// H (and speed U, default sqrt(2 g H)) and the target density error, with
+/// the scene's own artificial viscosity alpha unless `overrides` sets one.
+ParameterChoice chooseSceneParameters(Real dx, Real height, Real targetDensityError, ParameterOverrides overrides,
+                                      Real sceneAlpha, EosChoice eos, PressureSolver solver, FluidParameters base = {},
+                                      std::optional<Real> speed = std::nullopt);
+
 /// Empty, or the one-line error for flags that contradict each other or the
 /// solver (a stiffness without --solver classic, both --sound-speed and
 /// --stiffness).
