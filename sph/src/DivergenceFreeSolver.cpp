@@ -41,23 +41,11 @@ namespace sph {
 
 namespace {
 
-/// Mean of values in double, summed in fixed blocks (thread-count independent).
+/// Mean of values in double, the same for every thread count.
 double deterministicMean(const Executor& executor, std::span<const Real> values) {
   if (values.empty()) return 0;
-  constexpr std::size_t kBlock = 4096;
-  const std::size_t blocks = (values.size() + kBlock - 1) / kBlock;
-  std::vector<double> partial(blocks, 0.0);
-  executor.forEach(blocks, [&](std::size_t k) {
-    double sum = 0;
-    const std::size_t end = std::min(values.size(), (k + 1) * kBlock);
-    for (std::size_t i = k * kBlock; i < end; ++i) sum += values[i];
-    partial[k] = sum;
-  });
-  double sum = 0;
-  for (double p : partial) sum += p;
-  return sum / double(values.size());
+  return executor.deterministicSum(values.size(), [&](std::size_t i) { return values[i]; }) / double(values.size());
 }
-
 
 }  // namespace
 

@@ -81,10 +81,9 @@ double Simulation::mechanicalEnergy() const {
   const auto v = velocities();
   const Vec3d g = m_parameters.gravity.cast<double>();
   const Vec3d origin = m_guard.domain.lower.cast<double>();
-  double sum = 0;  // one thread, in particle order: the same for every thread count
-  for (std::size_t i = 0; i < x.size(); ++i)
-    sum += 0.5 * v[i].cast<double>().squaredNorm() - g.dot(x[i].cast<double>() - origin);
-  return double(m_mass) * sum;
+  return double(m_mass) * m_executor.deterministicSum(x.size(), [&](std::size_t i) {
+    return 0.5 * v[i].cast<double>().squaredNorm() - g.dot(x[i].cast<double>() - origin);
+  });
 }
 
 std::optional<GuardViolation> Simulation::step() {

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 namespace sph {
 
@@ -53,6 +54,25 @@ class Executor {
     for (std::ptrdiff_t i = 0; i < count; ++i)
       result = std::max(result, static_cast<double>(value(static_cast<std::size_t>(i))));
     return result;
+  }
+
+  /// Sum of value(i) over [0, n) in double precision, in fixed blocks of
+  /// kSumBlock summed in order: the same to the last bit for every thread
+  /// count (for sums that decide something: convergence, the guard).
+  static constexpr std::size_t kSumBlock = 4096;
+  template <class Value>
+  double deterministicSum(std::size_t n, Value&& value) const {
+    const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
+    std::vector<double> partial(blocks, 0.0);
+    forEach(blocks, [&](std::size_t k) {
+      double sum = 0;
+      const std::size_t end = std::min(n, (k + 1) * kSumBlock);
+      for (std::size_t i = k * kSumBlock; i < end; ++i) sum += static_cast<double>(value(i));
+      partial[k] = sum;
+    });
+    double sum = 0;
+    for (const double p : partial) sum += p;
+    return sum;
   }
 
   /// Sum of value(i) over [0, n) in double precision.

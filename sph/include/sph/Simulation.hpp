@@ -117,7 +117,7 @@ class Simulation {
   std::span<const Real> pressures() const { return m_fluid.get(m_pressure); }
   Real particleMass() const { return m_mass; }
   /// The fluid's kinetic + gravitational energy [J], potential measured from
-  /// the guard domain's lower corner; summed in particle order, in double.
+  /// the guard domain's lower corner; summed in fixed blocks in double (Executor::deterministicSum).
   double mechanicalEnergy() const;
   /// mechanicalEnergy() of the fluid as built (the energy guard's reference).
   double startEnergy() const { return m_startEnergy; }
