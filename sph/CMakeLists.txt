@@ -15,6 +15,7 @@ add_library(sph
   src/TriangleMesh.cpp
   src/ParameterChoice.cpp
   src/WallLaw.cpp
+  src/StateDigest.cpp
 )
 target_include_directories(sph PUBLIC include PRIVATE src)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

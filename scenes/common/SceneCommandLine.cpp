@@ -70,7 +70,8 @@ void appendTokens(const std::string& text, std::vector<std::string>& out) {
 std::string parameterRecord(const CLI::App& app) {
   static const std::set<std::string> runControl{"--help",           "--threads",    "--end-time",
                                                 "--max-steps",      "--out",        "--no-output",
-                                                "--write-boundary", "--resume",     "--checkpoint-every"};
+                                                "--write-boundary", "--resume",     "--checkpoint-every",
+                                                "--state-digest"};
   std::vector<std::string> lines;
   for (const CLI::Option* option : app.get_options()) {
     const std::string name = option->get_name();

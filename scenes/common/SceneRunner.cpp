@@ -15,6 +15,7 @@
 #include "sph/output/CsvTable.hpp"
 #include "sph/output/ParticleFrameWriter.hpp"
 #include "sph/output/PvdSeries.hpp"
+#include "sph/StateDigest.hpp"
 
 namespace sph::scenes {
 
@@ -50,6 +51,9 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
                  "--write-boundary may differ")
       ->type_name("DIR")
       ->excludes(noOutput);
+  app.add_flag("--state-digest", o.stateDigest,
+               "print a 64-bit digest of the final state (fluid by particle id, bodies, probe rows): two builds "
+               "that print the same digest computed the same results bit for bit");
   app.final_callback([&app, &o] {
     o.parameterRecord = parameterRecord(app);
     if (o.resumeFolder.empty()) return;
@@ -289,6 +293,14 @@ SceneReport SceneRunner::run() {
   }
   report.wallSeconds = wall();
   progress(true);
+  if (m_options.stateDigest) {
+    StateDigest digest = digestOf(sim);
+    for (const auto& row : report.probeRows) digest.add(row.data(), row.size() * sizeof(double));
+    std::printf("%s: state digest %016llx (t = %.9g s, %llu steps)\n", m_name.c_str(),
+                static_cast<unsigned long long>(digest.value()), sim.time(),
+                static_cast<unsigned long long>(sim.stepCount()));
+    std::fflush(stdout);
+  }
   return report;
 }
 

@@ -56,6 +56,7 @@ struct CommonOptions {
   ParameterFlags parameters;      ///< --target-density-error, --sound-speed, --cfl, ...
   double checkpointEvery = 0;     ///< --checkpoint-every [simulated s], 0 = none
   std::string resumeFolder;       ///< --resume DIR
+  bool stateDigest = false;       ///< --state-digest: print the final state's digest
   /// Set when the command line is parsed: the physics flags, one
   /// "--flag value" per line (all but run control: --threads, --end-time,
   /// --max-steps, --out, --checkpoint-every, --resume, --write-boundary).

@@ -11,7 +11,7 @@ DensityErrorStats densityError(const Simulation& simulation) {
   auto error = [&](std::size_t i) { return std::max(static_cast<double>(rho[i]) / rho0 - 1.0, 0.0); };
   DensityErrorStats stats;
   if (rho.empty()) return stats;
-  stats.mean = executor.reduceSum(rho.size(), error) / static_cast<double>(rho.size());
+  stats.mean = executor.deterministicSum(rho.size(), error) / static_cast<double>(rho.size());
   stats.max = executor.reduceMax(rho.size(), 0.0, error);
   return stats;
 }
@@ -19,7 +19,7 @@ DensityErrorStats densityError(const Simulation& simulation) {
 double kineticEnergy(const Simulation& simulation) {
   const auto v = simulation.velocities();
   return 0.5 * simulation.particleMass() *
-         simulation.executor().reduceSum(v.size(), [&](std::size_t i) { return v[i].squaredNorm(); });
+         simulation.executor().deterministicSum(v.size(), [&](std::size_t i) { return v[i].squaredNorm(); });
 }
 
 double totalMass(const Simulation& simulation) {

@@ -5,8 +5,8 @@
 /// All loops use a static schedule: particle i is always handled by the same
 /// chunk for a given thread count, and every per-particle result is computed
 /// by exactly one thread in a fixed neighbour order, so the fluid's results
-/// do not depend on the thread count. Only the diagnostic sums (energy,
-/// statistics) are reduced per thread, in double precision.
+/// do not depend on the thread count. Sums over particles (energy,
+/// statistics, convergence) go through deterministicSum(), in fixed blocks.
 
 #include <omp.h>
 
@@ -73,16 +73,6 @@ class Executor {
     double sum = 0;
     for (const double p : partial) sum += p;
     return sum;
-  }
-
-  /// Sum of value(i) over [0, n) in double precision.
-  template <class Value>
-  double reduceSum(std::size_t n, Value&& value) const {
-    double result = 0.0;
-    const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) num_threads(m_threads) reduction(+ : result)
-    for (std::ptrdiff_t i = 0; i < count; ++i) result += static_cast<double>(value(static_cast<std::size_t>(i)));
-    return result;
   }
 
  private:
