@@ -6,7 +6,7 @@
 // ("100k") particles, each on 1 and 2 threads (sph::Executor). Every tank is
 // built once per (size, threads, benchmark family) and warmed up by a few
 // steps, so the passes see a state in mid-run; the pass benchmarks leave the
-// step count alone, so their updateNeighbors() never re-sorts in z-order.
+// step count alone, so their "neighbours" stage never re-sorts in z-order.
 //
 // Throughput is reported as items per second = particle updates per second
 // (fluid particles times calls). The step benchmark also reports each
@@ -57,7 +57,7 @@ scenes::HydrostaticTank& stillWater(int size, int threads, Family family) {
     slot = std::make_unique<scenes::HydrostaticTank>(scenes::buildHydrostaticTank(def));
     for (int s = 0; s < kWarmupSteps; ++s)
       if (slot->simulation.step()) throw std::runtime_error("benchmark tank blew up during warm-up");
-    slot->simulation.updateNeighbors();  // lists for the current positions
+    slot->simulation.runStage("neighbours");  // lists for the current positions
   }
   return *slot;
 }
@@ -131,7 +131,7 @@ void BM_NeighborListBoundary(benchmark::State& state) {
 /// fluid and boundary lists.
 void BM_UpdateNeighbors(benchmark::State& state) {
   Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
-  for (auto _ : state) sim.updateNeighbors();
+  for (auto _ : state) sim.runStage("neighbours");
   setCommonCounters(state, sim);
 }
 
@@ -140,7 +140,7 @@ void BM_UpdateNeighbors(benchmark::State& state) {
 void BM_Density(benchmark::State& state) {
   Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
   for (auto _ : state) {
-    sim.computeDensity();
+    sim.runStage("density");
     benchmark::ClobberMemory();
   }
   setCommonCounters(state, sim);
@@ -149,7 +149,7 @@ void BM_Density(benchmark::State& state) {
 void BM_Pressure(benchmark::State& state) {
   Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
   for (auto _ : state) {
-    sim.computePressure();
+    sim.runStage("pressure");
     benchmark::ClobberMemory();
   }
   setCommonCounters(state, sim);
@@ -158,7 +158,7 @@ void BM_Pressure(benchmark::State& state) {
 void BM_Forces(benchmark::State& state) {
   Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
   for (auto _ : state) {
-    sim.computeAccelerations();
+    sim.runStage("forces");
     benchmark::ClobberMemory();
   }
   setCommonCounters(state, sim);

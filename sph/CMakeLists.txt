@@ -3,19 +3,25 @@ add_library(sph
   src/ParticleStore.cpp
   src/UniformGrid.cpp
   src/NeighborList.cpp
+  src/Neighborhood.cpp
   src/ZOrder.cpp
-  src/StaticBoundary.cpp
   src/BoxSampling.cpp
-  src/DynamicBoundary.cpp
   src/Simulation.cpp
-  src/DivergenceFreeSolver.cpp
+  src/StepPipeline.cpp
   src/BlowUpGuard.cpp
   src/FluidDiagnostics.cpp
   src/FluidSampler.cpp
   src/TriangleMesh.cpp
   src/ParameterChoice.cpp
-  src/WallLaw.cpp
   src/StateDigest.cpp
+  src/boundary/StaticBoundary.cpp
+  src/boundary/DynamicBoundary.cpp
+  src/boundary/WallLaw.cpp
+  src/boundary/BoundaryAkinci2012.cpp
+  src/boundary/BoundaryModel.cpp
+  src/solvers/SolverRegistry.cpp
+  src/solvers/WeaklyCompressibleSph.cpp
+  src/solvers/DivergenceFreeSph.cpp
 )
 target_include_directories(sph PUBLIC include PRIVATE src)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/DynamicBoundary.hpp"
+#include "sph/boundary/DynamicBoundary.hpp"
 #include "sph/TriangleMesh.hpp"
 #include "sph/coupling/RigidBodyWorld.hpp"
 #include "sph/output/CsvTable.hpp"

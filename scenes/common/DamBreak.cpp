@@ -33,7 +33,7 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   const Real tankHeight = Real(particlesAcross(Real(1.5) * height, dx)) * dx;
 
   FluidParameters base;
-  base.wallViscosity = def.wallViscosity;
+  base.boundary.wallViscosity = def.wallViscosity;
   ParameterChoice choice = chooseSceneParameters(dx, height, def.targetDensityError, def.overrides,
                                                  def.artificialViscosity, def.eos, def.solver, base);
   const FluidParameters& fluid = choice.parameters;
@@ -55,7 +55,7 @@ DamBreak buildDamBreak(const DamBreakDef& def) {
   guard.maxSpeed = c0;
   // Not with the classic EOS: its tension at the free surface stores energy in
   // the lattice start (measured: +8 % in the first step of a still tank).
-  if (def.eos != EosChoice::Classic) guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  if (def.eos != EosChoice::Linear) guard.maxEnergyGrowth = kSceneEnergyGrowth;
   return DamBreak{Simulation(fluid, water, std::move(boundary), guard, Executor(def.threads)), std::move(choice), inner,
                   a, height};
 }

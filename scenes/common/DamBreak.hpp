@@ -21,7 +21,7 @@ struct DamBreakDef {
   Real tankLength = Real(10 * 0.05715);       ///< along the flow [m]
   Real tankWidth = Real(0.02);                ///< across the slice [m]
   EosChoice eos = EosChoice::Tait;
-  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
+  std::string solver = "wcsph";  ///< dfsph: incompressible, eos unused for pressure
   /// Automatic parameters (H = column height; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
   /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
   /// `overrides` replaces any of them.

@@ -129,7 +129,7 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
 
   require(def.targetDensityError > 0, "--target-density-error must be positive");
   FluidParameters base;
-  base.wallViscosity = def.wallViscosity;
+  base.boundary.wallViscosity = def.wallViscosity;
   ParameterChoice choice = chooseSceneParameters(dx, def.column.z(), def.targetDensityError, def.overrides,
                                                  def.artificialViscosity, def.eos, def.solver, base);
   const FluidParameters& fluid = choice.parameters;
@@ -185,7 +185,7 @@ std::unique_ptr<DamBreakOnObstacle> buildDamBreakOnObstacle(const DamBreakOnObst
   guard.maxSpeed = c0;
   // Not with the classic EOS: its tension at the free surface stores energy in
   // the lattice start (measured: +8 % in the first step of a still tank).
-  if (def.eos != EosChoice::Classic) guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  if (def.eos != EosChoice::Linear) guard.maxEnergyGrowth = kSceneEnergyGrowth;
   for (std::size_t b = 0; b < (scene->world ? scene->world->bodyCount() : 0); ++b)  // what the bodies can hand the fluid
     guard.energyInflow += scene->world->mass(b) * (0.5 * double(scene->world->linearVelocity(b).squaredNorm()) +
                                             9.81 * double(scene->world->position(b).z() - guard.domain.lower.z()));

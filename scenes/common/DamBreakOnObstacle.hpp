@@ -47,7 +47,7 @@ struct DamBreakOnObstacleDef {
   bool dynamicObstacle = false;                    ///< a Bullet body instead of a static boundary
   Real obstacleDensity = 800;                      ///< [kg/m^3], dynamic obstacle only
   EosChoice eos = EosChoice::Tait;
-  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
+  std::string solver = "wcsph";  ///< dfsph: incompressible, eos unused for pressure
   /// Automatic parameters (H = column height; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
   /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
   /// `overrides` replaces any of them.

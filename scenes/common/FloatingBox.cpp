@@ -39,7 +39,7 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
 
   require(def.targetDensityError > 0, "--target-density-error must be positive");
   FluidParameters base;
-  base.wallViscosity = 0;
+  base.boundary.wallViscosity = 0;
   const Real centreZ = def.boxZ ? *def.boxZ : scene->waterDepth + Real(0.5) * def.boxSize.z() + Real(0.5) * dx;
   std::vector<Vec3> centres = def.boxPositions;
   if (centres.empty()) {
@@ -107,7 +107,7 @@ std::unique_ptr<FloatingBox> buildFloatingBox(const FloatingBoxDef& def) {
   guard.maxSpeed = c0;
   // Not with the classic EOS: its tension at the free surface stores energy in
   // the lattice start (measured: +8 % in the first step of a still tank).
-  if (def.eos != EosChoice::Classic) guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  if (def.eos != EosChoice::Linear) guard.maxEnergyGrowth = kSceneEnergyGrowth;
   for (std::size_t b = 0; b < (scene->world ? scene->world->bodyCount() : 0); ++b)  // what the bodies can hand the fluid
     guard.energyInflow += scene->world->mass(b) * (0.5 * double(scene->world->linearVelocity(b).squaredNorm()) +
                                             9.81 * double(scene->world->position(b).z() - guard.domain.lower.z()));

@@ -32,7 +32,7 @@ struct FloatingBoxDef {
   /// box's speed on reaching the surface, sqrt(|v|^2 + 2 g drop).
   Vec3 boxVelocity = Vec3::Zero();
   EosChoice eos = EosChoice::Tait;
-  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
+  std::string solver = "wcsph";  ///< dfsph: incompressible, eos unused for pressure
   /// Automatic parameters (H = water depth; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
   /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;
   /// `overrides` replaces any of them.

@@ -38,7 +38,7 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   FluidParameters base;
   base.kernel = def.kernel;
   const Real alpha =
-      def.artificialViscosity ? *def.artificialViscosity : Real(def.solver == PressureSolver::Dfsph ? 0.1 : 1.0);
+      def.artificialViscosity ? *def.artificialViscosity : Real(def.solver == "dfsph" ? 0.1 : 1.0);
   ParameterChoice choice =
       chooseSceneParameters(dx, depth, def.targetDensityError, def.overrides, alpha, def.eos, def.solver, base);
   const FluidParameters& fluid = choice.parameters;
@@ -60,7 +60,7 @@ HydrostaticTank buildHydrostaticTank(const HydrostaticTankDef& def) {
   // 12 steps with Wendland at dx 0.04 m), so they go without it.
   // Nor the classic EOS: its tension at the free surface stores energy too
   // (measured: +8 % in the first step at dx 0.0588 m).
-  if (def.kernel == KernelChoice::CubicSpline && def.eos != EosChoice::Classic) guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  if (def.kernel == KernelChoice::CubicSpline && def.eos != EosChoice::Linear) guard.maxEnergyGrowth = kSceneEnergyGrowth;
 
   Executor executor(def.threads);
   return HydrostaticTank{Simulation(fluid, water, std::move(boundary), guard, executor), inner, depth, c0,

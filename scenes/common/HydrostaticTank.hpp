@@ -20,7 +20,7 @@ struct HydrostaticTankDef {
   Real waterDepth = Real(0.4);        ///< H [m], rounded to whole layers of dx
   Real tankWidth = Real(0.4);         ///< inner length of the square floor [m]
   EosChoice eos = EosChoice::Tait;
-  PressureSolver solver = PressureSolver::Wcsph;  ///< dfsph: incompressible, eos unused for pressure
+  std::string solver = "wcsph";  ///< dfsph: incompressible, eos unused for pressure
   KernelChoice kernel = KernelChoice::CubicSpline;
   /// Automatic parameters (H = water depth; sph/ParameterChoice.hpp): c0 = max(U, sqrt(g H)) /
   /// sqrt(targetDensityError) with U = sqrt(2 g H), nu = alpha h c0 / 10, ...;

@@ -56,7 +56,7 @@ void addParameterOptions(CLI::App& app, ParameterFlags& f) {
 }
 
 ParameterChoice chooseSceneParameters(Real dx, Real height, Real targetDensityError, ParameterOverrides overrides,
-                                      Real sceneAlpha, EosChoice eos, PressureSolver solver, FluidParameters base,
+                                      Real sceneAlpha, EosChoice eos, const std::string& solver, FluidParameters base,
                                       std::optional<Real> speed) {
   if (!overrides.alpha) overrides.alpha = sceneAlpha;
   FlowScales scales;
@@ -99,9 +99,9 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
   j["force_factor"] = p.timeStep.force;
   j["viscous_factor"] = p.timeStep.viscous;
   j["max_time_step"] = p.timeStep.maxTimeStep;
-  if (p.solver == PressureSolver::Dfsph) {
-    j["density_tolerance"] = p.dfsph.densityTolerance;
-    j["divergence_tolerance"] = p.dfsph.divergenceTolerance;
+  if (p.solver == "dfsph") {
+    j["density_tolerance"] = p.incompressible.densityTolerance;
+    j["divergence_tolerance"] = p.incompressible.divergenceTolerance;
   }
   j["overridden"] = {{"sound_speed", orNull(o.soundSpeed)},
                      {"stiffness", orNull(o.stiffness)},
@@ -110,8 +110,8 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
                      {"cfl", orNull(o.cfl)},
                      {"density_tolerance", orNull(o.densityTolerance)},
                      {"divergence_tolerance", orNull(o.divergenceTolerance)}};
-  j["wall_friction"] = p.wallLaw.enabled ? "law-of-the-wall" : "free-slip";
-  if (p.wallLaw.enabled) j["wall_law_molecular_viscosity"] = p.wallLaw.molecularViscosity;
+  j["wall_friction"] = p.boundary.wallLaw.enabled ? "law-of-the-wall" : "free-slip";
+  if (p.boundary.wallLaw.enabled) j["wall_law_molecular_viscosity"] = p.boundary.wallLaw.molecularViscosity;
   j["overridden"]["wall_friction"] =
       o.wallLaw ? nlohmann::json(*o.wallLaw ? "law-of-the-wall" : "free-slip") : nlohmann::json(nullptr);
   j["warnings"] = c.warnings;

@@ -34,7 +34,7 @@ void addParameterOptions(CLI::App& app, ParameterFlags& flags);
 /// H (and speed U, default sqrt(2 g H)) and the target density error, with
 /// the scene's own artificial viscosity alpha unless `overrides` sets one.
 ParameterChoice chooseSceneParameters(Real dx, Real height, Real targetDensityError, ParameterOverrides overrides,
-                                      Real sceneAlpha, EosChoice eos, PressureSolver solver, FluidParameters base = {},
+                                      Real sceneAlpha, EosChoice eos, const std::string& solver, FluidParameters base = {},
                                       std::optional<Real> speed = std::nullopt);
 
 /// Empty, or the one-line error for flags that contradict each other or the

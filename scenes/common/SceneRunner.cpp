@@ -68,9 +68,9 @@ void addCommonOptions(CLI::App& app, CommonOptions& o) {
   });
 }
 
-EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Classic : EosChoice::Tait; }
-PressureSolver pressureSolverFor(const std::string& solver) {
-  return solver == "dfsph" ? PressureSolver::Dfsph : PressureSolver::Wcsph;
+EosChoice eosForSolver(const std::string& solver) { return solver == "classic" ? EosChoice::Linear : EosChoice::Tait; }
+std::string pressureSolverFor(const std::string& solver) {
+  return solver == "dfsph" ? "dfsph" : "wcsph";
 }
 
 SceneRunner::SceneRunner(std::string sceneName, Simulation& simulation, const CommonOptions& options, ProbeSet probes,
@@ -336,13 +336,13 @@ nlohmann::json SceneRunner::summary(const SceneReport& report) const {
   j["density_error"] = {{"max", report.worstDensityError.max},
                         {"max_of_mean", report.worstDensityError.mean},
                         {"mean", report.meanDensityError}};
-  if (p.solver == PressureSolver::Dfsph) {
-    const auto& d = p.dfsph;
+  if (p.solver == "dfsph") {
+    const auto& d = p.incompressible;
     j["dfsph"] = {{"density_tolerance", d.densityTolerance},
                   {"divergence_tolerance", d.divergenceTolerance},
                   {"min_iterations", d.minIterations},
                   {"max_iterations", d.maxIterations},
-                  {"cfl", d.cfl},
+                  {"cfl", p.timeStep.cfl},
                   {"density_iterations", {{"mean", report.meanDensityIterations}, {"max", report.maxDensityIterations}}},
                   {"divergence_iterations",
                    {{"mean", report.meanDivergenceIterations}, {"max", report.maxDivergenceIterations}}},

@@ -71,7 +71,7 @@ void addCommonOptions(CLI::App& app, CommonOptions& options);
 /// The equation of state that --solver names.
 EosChoice eosForSolver(const std::string& solver);
 /// Dfsph for "dfsph", else Wcsph (with the EOS eosForSolver names).
-PressureSolver pressureSolverFor(const std::string& solver);
+std::string pressureSolverFor(const std::string& solver);
 
 /// Probes sampled every `interval` seconds into probes.csv.
 /// Samples are taken after the first step that ends at or after each multiple

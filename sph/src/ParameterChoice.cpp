@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+
+#include "sph/solvers/PressureSolver.hpp"
 
 namespace sph {
 
@@ -16,8 +19,11 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0) {
 }
 }  // namespace
 
-ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, PressureSolver solver,
+ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, const std::string& solver,
                                  const ParameterOverrides& overrides, FluidParameters base) {
+  const SolverEntry* entry = findSolver(solver);
+  if (!entry) throw std::invalid_argument("unknown solver '" + solver + "'");
+  const SolverTraits& traits = entry->traits;
   ParameterChoice choice;
   choice.scales = scales;
   choice.overrides = overrides;
@@ -31,7 +37,7 @@ ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, Pressu
   const Real c0 = overrides.soundSpeed ? *overrides.soundSpeed
                  : overrides.stiffness ? std::sqrt(*overrides.stiffness)
                                        : safeC0;
-  if ((overrides.soundSpeed || overrides.stiffness) && solver == PressureSolver::Wcsph && c0 < Real(0.999) * safeC0) {
+  if ((overrides.soundSpeed || overrides.stiffness) && traits.hasSoundSpeed && c0 < Real(0.999) * safeC0) {
     const double implied = double(governing) * governing / (double(c0) * c0);
     if (overrides.soundSpeed)
       choice.warnings.push_back(format("warning: a sound speed of %.3g m/s implies a density error of %.2g %%, above "
@@ -44,50 +50,48 @@ ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, Pressu
   }
   p.eos = makeEquationOfState(eos, p.restDensity, c0);
   const Real h = Real(0.5) * p.supportRadius();
-  // DFSPH has no speed of sound: its viscosity is that of a c0 = 10 U fluid.
-  const Real viscousSpeed = solver == PressureSolver::Dfsph ? Real(10) * u : c0;
+  // An incompressible solver has no speed of sound: its viscosity is that of
+  // a c0 = 10 U fluid.
+  const Real viscousSpeed = traits.hasSoundSpeed ? c0 : Real(10) * u;
   choice.alpha = overrides.alpha ? *overrides.alpha : Real(0.1);
   p.viscosity = overrides.viscosity ? *overrides.viscosity : choice.alpha * h * viscousSpeed / Real(10);
-  const Real stableCfl = solver == PressureSolver::Dfsph ? kStableDfsphCfl : kStableWcsphCfl;
+  const Real stableCfl = traits.stableCfl;
   const Real cfl = overrides.cfl ? *overrides.cfl : Real(0.4);
   if (cfl > stableCfl)
     choice.warnings.push_back(format("warning: a CFL factor of %.3g is beyond the stability limit; %.3g would be safe",
                                      cfl, stableCfl));
-  if (solver == PressureSolver::Dfsph)
-    p.dfsph.cfl = cfl;
-  else
-    p.timeStep.cfl = cfl;
+  p.timeStep.cfl = cfl;
   p.timeStep.maxTimeStep = Real(5e-3);
   const Real safeTolerance = std::min(Real(1e-4), delta / Real(100));
-  p.dfsph.densityTolerance = overrides.densityTolerance ? *overrides.densityTolerance : safeTolerance;
-  p.dfsph.divergenceTolerance =
+  p.incompressible.densityTolerance = overrides.densityTolerance ? *overrides.densityTolerance : safeTolerance;
+  p.incompressible.divergenceTolerance =
       overrides.divergenceTolerance ? *overrides.divergenceTolerance
-                                    : std::min(Real(10) * p.dfsph.densityTolerance, Real(0.1));
-  if (solver == PressureSolver::Dfsph && p.dfsph.densityTolerance > delta)
+                                    : std::min(Real(10) * p.incompressible.densityTolerance, Real(0.1));
+  if (traits.iterative && p.incompressible.densityTolerance > delta)
     choice.warnings.push_back(format("warning: a density tolerance of %.2g %% lets the mean density error exceed the "
                                      "target of %.2g %%; %.2g %% would be safe",
-                                     100 * double(p.dfsph.densityTolerance), 100 * double(delta),
+                                     100 * double(p.incompressible.densityTolerance), 100 * double(delta),
                                      100 * double(safeTolerance)));
-  p.wallLaw.enabled = overrides.wallLaw.value_or(true);
+  p.boundary.wallLaw.enabled = overrides.wallLaw.value_or(true);
   choice.soundSpeed = c0;
   choice.stiffness = c0 * c0;
   choice.parameters = p;
   return choice;
 }
 
-Real ParameterChoice::cfl() const {
-  return parameters.solver == PressureSolver::Dfsph ? parameters.dfsph.cfl : parameters.timeStep.cfl;
-}
+Real ParameterChoice::cfl() const { return parameters.timeStep.cfl; }
 
 std::string ParameterChoice::summary() const {
   const FluidParameters& p = parameters;
   char text[600];
-  if (p.solver == PressureSolver::Dfsph)
+  const SolverEntry* entry = findSolver(p.solver);
+  if (entry && entry->traits.iterative)
     std::snprintf(text, sizeof(text),
-                  "parameters (target density error %.2g %%, H %.3g m, U %.3g m/s): dfsph, density tolerance %.2g %%, divergence tolerance %.2g %%, CFL %.2g, nu %.3g m^2/s "
+                  "parameters (target density error %.2g %%, H %.3g m, U %.3g m/s): %s, density tolerance %.2g %%, divergence tolerance %.2g %%, CFL %.2g, nu %.3g m^2/s "
                   "(alpha %.2g), dt <= %.3g s",
                   100 * double(scales.targetDensityError), double(scales.height), double(scales.speedValue()),
-                  100 * double(p.dfsph.densityTolerance), 100 * double(p.dfsph.divergenceTolerance), double(p.dfsph.cfl),
+                  p.solver.c_str(), 100 * double(p.incompressible.densityTolerance),
+                  100 * double(p.incompressible.divergenceTolerance), double(p.timeStep.cfl),
                   double(p.viscosity), double(alpha), double(p.timeStep.maxTimeStep));
   else
     std::snprintf(text, sizeof(text),
@@ -95,7 +99,7 @@ std::string ParameterChoice::summary() const {
                   100 * double(scales.targetDensityError), double(scales.height), double(scales.speedValue()),
                   double(soundSpeed), double(stiffness), double(p.timeStep.cfl), double(p.viscosity), double(alpha),
                   double(p.timeStep.maxTimeStep));
-  return std::string(text) + (p.wallLaw.enabled ? ", walls: law of the wall" : ", walls: free-slip");
+  return std::string(text) + (p.boundary.wallLaw.enabled ? ", walls: law of the wall" : ", walls: free-slip");
 }
 
 }  // namespace sph

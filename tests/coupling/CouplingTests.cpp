@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(ResolutionsAndTimeSteps, FloatingBoxAt,
 TEST(FloatingBoxDfsph, SettlesAtTheArchimedesDraftAsWithWcsph) {
   // Given the floating-box test's box, with the incompressible solver
   FloatingBoxDef def = coarseTank();
-  def.solver = PressureSolver::Dfsph;
+  def.solver = "dfsph";
   auto scene = buildFloatingBox(def);
   double draftSum = 0;
   int samples = 0;

@@ -18,9 +18,9 @@ TEST(StillWaterDfsph, HoldsTheHydrostaticPressureAtTheSolverTolerance) {
   // Given the 0.4 m deep still-water tank at dx = 0.02 m (8,000 particles), DFSPH
   HydrostaticTankDef def = defaultHydrostaticTankDef();
   def.threads = 2;
-  def.solver = PressureSolver::Dfsph;
+  def.solver = "dfsph";
   HydrostaticTank tank = buildHydrostaticTank(def);
-  const double tolerance = tank.simulation.parameters().dfsph.densityTolerance;
+  const double tolerance = tank.simulation.parameters().incompressible.densityTolerance;
   // When it runs for 3 s, averaged over the last 1.5 s (each step's floor load
   // swings by +-30 %: the two solves share gravity's impulse unevenly)
   const HydrostaticRun run = runHydrostaticTank(tank, 3.0, 0.01, 1.5);
@@ -46,7 +46,7 @@ TEST(DamBreakDfsph, RunsWithFiveTimesTheWcsphTimeStepNearlyIncompressibleAndFoll
   DamBreakDef def;
   def.particleSpacing = def.columnWidth / 15;
   def.threads = 2;
-  def.solver = PressureSolver::Dfsph;
+  def.solver = "dfsph";
   DamBreak scene = buildDamBreak(def);
   const double endTime = 3.5 / std::sqrt(2 * 9.81 / scene.columnWidth);
   Simulation& sim = scene.simulation;

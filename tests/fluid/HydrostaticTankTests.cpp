@@ -81,7 +81,7 @@ TEST(StillWaterTait, HoldsTheHydrostaticPressureAndSettles) {
 TEST(StillWaterClassic, StaysInTheTankAndSettles) {
   // Given the same tank, narrower, with the paper's classic EOS p = k (rho - rho0)
   HydrostaticTankDef def = defaultHydrostaticTankDef();
-  def.eos = EosChoice::Classic;
+  def.eos = EosChoice::Linear;
   def.tankWidth = Real(0.2);
   def.threads = 2;
   const double endTime = 1.2;

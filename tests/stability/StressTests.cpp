@@ -251,7 +251,7 @@ TEST(StressTimeStep, WcsphAtTheLargestAcceptedCflHolds) {
 
 TEST(StressTimeStep, DfsphAtTheLargestAcceptedCflHolds) {
   DamBreakDef def = damBreakAt(pick(0.1, 0.05));
-  def.solver = PressureSolver::Dfsph;
+  def.solver = "dfsph";
   def.overrides.cfl = 1;
   auto run = makeDamBreak(def);
   ASSERT_FALSE(run->scene.parameterChoice.warnings.empty()) << "CFL 1.0 must be warned about";

@@ -14,7 +14,7 @@
 namespace sph::scenes {
 namespace {
 
-DamBreakDef coarseDamBreak(PressureSolver solver) {
+DamBreakDef coarseDamBreak(const std::string& solver) {
   DamBreakDef def;
   def.particleSpacing = Real(0.006);
   def.solver = solver;
@@ -34,7 +34,7 @@ void expectSameFluid(const Simulation& a, const Simulation& b) {
   }
 }
 
-class CheckpointRoundTrip : public ::testing::TestWithParam<PressureSolver> {};
+class CheckpointRoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckpointRoundTrip, RestoredSimulationStepsOnBitForBit) {
   // Given a dam break 37 steps in (past a z-order reordering at step 25)
@@ -56,12 +56,12 @@ TEST_P(CheckpointRoundTrip, RestoredSimulationStepsOnBitForBit) {
   expectSameFluid(original.simulation, restored.simulation);
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, CheckpointRoundTrip, ::testing::Values(PressureSolver::Wcsph, PressureSolver::Dfsph),
-                         [](const auto& info) { return info.param == PressureSolver::Dfsph ? "Dfsph" : "Wcsph"; });
+INSTANTIATE_TEST_SUITE_P(Solvers, CheckpointRoundTrip, ::testing::Values(std::string("wcsph"), std::string("dfsph")),
+                         [](const auto& info) { return info.param == "dfsph" ? "Dfsph" : "Wcsph"; });
 
 TEST(CheckpointRoundTrip, StateOfAnotherSceneIsRefused) {
-  DamBreak small = buildDamBreak(coarseDamBreak(PressureSolver::Wcsph));
-  DamBreak dfsph = buildDamBreak(coarseDamBreak(PressureSolver::Dfsph));
+  DamBreak small = buildDamBreak(coarseDamBreak("wcsph"));
+  DamBreak dfsph = buildDamBreak(coarseDamBreak("dfsph"));
   // DFSPH registers more fields than WCSPH.
   EXPECT_THROW(small.simulation.restoreState(dfsph.simulation.saveState()), std::invalid_argument);
 }

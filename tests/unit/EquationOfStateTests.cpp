@@ -33,8 +33,8 @@ TEST(TaitEos, LinearisesToRho0C0SquaredTimesCompression) {
   EXPECT_NEAR(p, 1000.0 * 900.0 * e, 0.002 * 1000.0 * 900.0 * e);
 }
 
-TEST(ClassicEos, IsLinearOnBothSidesOfRestDensity) {
-  const ClassicEos eos{1000, 100};
+TEST(LinearEos, IsLinearOnBothSidesOfRestDensity) {
+  const LinearEos eos{1000, 100};
   EXPECT_NEAR(eos.pressure(1010), 1000.0, 1e-3);
   EXPECT_NEAR(eos.pressure(990), -1000.0, 1e-3);
   EXPECT_EQ(eos.pressure(1000), Real(0));
@@ -43,12 +43,12 @@ TEST(ClassicEos, IsLinearOnBothSidesOfRestDensity) {
 
 TEST(EquationOfState, FactoryGivesBothLawsTheSameSoundSpeed) {
   const auto tait = makeEquationOfState(EosChoice::Tait, 1000, 25);
-  const auto classic = makeEquationOfState(EosChoice::Classic, 1000, 25);
+  const auto classic = makeEquationOfState(EosChoice::Linear, 1000, 25);
   EXPECT_NEAR(soundSpeed(tait), 25.0, 1e-5);
   EXPECT_NEAR(soundSpeed(classic), 25.0, 1e-5);
   // Same slope dp/drho at rho0: the laws agree for small compression.
   const Real pTait = std::get<TaitEos>(tait).pressure(Real(1000.01));
-  const Real pClassic = std::get<ClassicEos>(classic).pressure(Real(1000.01));
+  const Real pClassic = std::get<LinearEos>(classic).pressure(Real(1000.01));
   EXPECT_NEAR(pTait, pClassic, 0.01 * pClassic);
   EXPECT_FALSE(parseEosChoice("ideal-gas").has_value());
 }

@@ -14,7 +14,7 @@ TEST(ParameterChoice, SoundSpeedKeepsTheCompressionAtTheTarget) {
   // Given a 0.5 m column (U = sqrt(2 g H)) and a 1 % target
   FlowScales scales;
   scales.height = Real(0.5);
-  const ParameterChoice choice = chooseParameters(scales, EosChoice::Tait, PressureSolver::Wcsph);
+  const ParameterChoice choice = chooseParameters(scales, EosChoice::Tait, "wcsph");
   // Then c0 = U / sqrt(delta), so (U / c0)^2 = delta, and k = c0^2
   const double u = std::sqrt(2 * 9.81 * 0.5);
   EXPECT_NEAR(choice.soundSpeed, u / 0.1, 1e-3 * u / 0.1);
@@ -23,21 +23,21 @@ TEST(ParameterChoice, SoundSpeedKeepsTheCompressionAtTheTarget) {
   EXPECT_TRUE(choice.warnings.empty());
   // and a ten times smaller target needs sqrt(10) times the speed
   scales.targetDensityError = Real(0.001);
-  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, PressureSolver::Wcsph).soundSpeed,
+  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, "wcsph").soundSpeed,
               std::sqrt(10.0) * choice.soundSpeed, 1e-3 * choice.soundSpeed);
 }
 
 TEST(ParameterChoice, ClassicStiffnessGivesTheSameSoundSpeed) {
-  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Classic, PressureSolver::Wcsph);
-  ASSERT_TRUE(std::holds_alternative<ClassicEos>(choice.parameters.eos));
-  EXPECT_NEAR(std::get<ClassicEos>(choice.parameters.eos).stiffness, choice.stiffness, 1e-2);
+  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Linear, "wcsph");
+  ASSERT_TRUE(std::holds_alternative<LinearEos>(choice.parameters.eos));
+  EXPECT_NEAR(std::get<LinearEos>(choice.parameters.eos).stiffness, choice.stiffness, 1e-2);
 }
 
 TEST(ParameterChoice, WarnsOnceWithTheSafeValueWhenAnOverrideBreaksTheTarget) {
   ParameterOverrides overrides;
   overrides.soundSpeed = Real(5);  // half the safe value of a 0.5 m column
   overrides.cfl = Real(0.9);
-  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Tait, PressureSolver::Wcsph, overrides);
+  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Tait, "wcsph", overrides);
   EXPECT_NEAR(soundSpeed(choice.parameters.eos), 5.0, 1e-6);  // the user's value is kept
   ASSERT_EQ(choice.warnings.size(), 2u);
   EXPECT_NE(choice.warnings[0].find("sound speed"), std::string::npos);
@@ -47,11 +47,11 @@ TEST(ParameterChoice, WarnsOnceWithTheSafeValueWhenAnOverrideBreaksTheTarget) {
 
 TEST(ParameterChoice, DfsphTolerancesFollowTheTarget) {
   FlowScales scales;
-  const ParameterChoice dfsph = chooseParameters(scales, EosChoice::Tait, PressureSolver::Dfsph);
-  EXPECT_EQ(dfsph.parameters.solver, PressureSolver::Dfsph);
-  EXPECT_NEAR(dfsph.parameters.dfsph.densityTolerance, 1e-4, 1e-9);
+  const ParameterChoice dfsph = chooseParameters(scales, EosChoice::Tait, "dfsph");
+  EXPECT_EQ(dfsph.parameters.solver, "dfsph");
+  EXPECT_NEAR(dfsph.parameters.incompressible.densityTolerance, 1e-4, 1e-9);
   scales.targetDensityError = Real(0.001);
-  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, PressureSolver::Dfsph).parameters.dfsph.densityTolerance, 1e-5,
+  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, "dfsph").parameters.incompressible.densityTolerance, 1e-5,
               1e-10);
 }
 
@@ -59,9 +59,9 @@ TEST(ParameterChoice, ClassicStiffnessOverrideIsWarnedAboutLikeASoundSpeed) {
   // Given k = 25 m^2/s^2 (c0 = 5 m/s) for a 0.5 m column, whose safe c0 is 31.3 m/s
   ParameterOverrides overrides;
   overrides.stiffness = Real(25);
-  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Classic, PressureSolver::Wcsph, overrides);
+  const ParameterChoice choice = chooseParameters(FlowScales{}, EosChoice::Linear, "wcsph", overrides);
   // Then the stiffness is kept, and the warning names the safe stiffness c0^2
-  EXPECT_NEAR(std::get<ClassicEos>(choice.parameters.eos).stiffness, 25.0, 1e-4);
+  EXPECT_NEAR(std::get<LinearEos>(choice.parameters.eos).stiffness, 25.0, 1e-4);
   ASSERT_EQ(choice.warnings.size(), 1u);
   EXPECT_NE(choice.warnings[0].find("stiffness of 25 m^2/s^2"), std::string::npos) << choice.warnings[0];
   EXPECT_NE(choice.warnings[0].find("981 m^2/s^2 would be safe"), std::string::npos) << choice.warnings[0];
@@ -70,13 +70,13 @@ TEST(ParameterChoice, ClassicStiffnessOverrideIsWarnedAboutLikeASoundSpeed) {
 TEST(ParameterChoice, DfsphToleranceAboveTheTargetIsWarnedAbout) {
   ParameterOverrides overrides;
   overrides.densityTolerance = Real(0.02);  // twice the 1 % target
-  const ParameterChoice loose = chooseParameters(FlowScales{}, EosChoice::Tait, PressureSolver::Dfsph, overrides);
-  EXPECT_NEAR(loose.parameters.dfsph.densityTolerance, 0.02, 1e-9);
+  const ParameterChoice loose = chooseParameters(FlowScales{}, EosChoice::Tait, "dfsph", overrides);
+  EXPECT_NEAR(loose.parameters.incompressible.densityTolerance, 0.02, 1e-9);
   ASSERT_EQ(loose.warnings.size(), 1u);
   EXPECT_NE(loose.warnings[0].find("0.01 % would be safe"), std::string::npos) << loose.warnings[0];
   // and a tolerance below the target is not
   overrides.densityTolerance = Real(0.005);
-  EXPECT_TRUE(chooseParameters(FlowScales{}, EosChoice::Tait, PressureSolver::Dfsph, overrides).warnings.empty());
+  EXPECT_TRUE(chooseParameters(FlowScales{}, EosChoice::Tait, "dfsph", overrides).warnings.empty());
 }
 
 }  // namespace

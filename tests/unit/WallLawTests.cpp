@@ -9,7 +9,7 @@
 
 #include "sph/BoxSampling.hpp"
 #include "sph/Simulation.hpp"
-#include "sph/WallLaw.hpp"
+#include "sph/boundary/WallLaw.hpp"
 
 namespace sph {
 namespace {
@@ -93,8 +93,8 @@ SlidingLayer slideOverFloor(bool wallLaw, bool freeSlipFloor) {
   parameters.particleSpacing = dx;
   parameters.gravity = Vec3::Zero();
   parameters.viscosity = 0;
-  parameters.wallViscosity = 0;
-  parameters.wallLaw.enabled = wallLaw;
+  parameters.boundary.wallViscosity = 0;
+  parameters.boundary.wallLaw.enabled = wallLaw;
   const Aabb block{Vec3::Zero(), Vec3(Real(0.2), Real(0.2), Real(0.06))};
   std::vector<Vec3> floor;
   for (int i = -3; i < 13; ++i)

@@ -1,9 +1,10 @@
 #pragma once
-/// Equations of state p(rho) for the weakly compressible solvers.
+/// Equations of state p(rho) of the weakly compressible solver.
 ///
-/// ClassicEos: p = k (rho - rho0), Mueller et al. 2003 eq. (12) (ideal-gas
-///   form of Desbrun & Gascuel 1996). k = c^2 for a sound speed c. Negative
-///   below rho0, as in the paper.
+/// LinearEos: p = k (rho - rho0), the seed's "classic" EOS: Mueller,
+///   Charypar & Gross 2003, "Particle-based fluid simulation for interactive
+///   applications", eq. 12 (the ideal-gas form of Desbrun & Gascuel 1996).
+///   k = c^2 for a sound speed c. Negative below rho0, as in the paper.
 /// TaitEos: p = B ((rho/rho0)^gamma - 1) for rho > rho0, 0 otherwise, with
 ///   gamma = 7 and B = rho0 c0^2 / gamma (Monaghan 1994; Becker & Teschner
 ///   2007, "Weakly compressible SPH for free surface flows", SCA 2007,
@@ -21,7 +22,7 @@
 
 namespace sph {
 
-struct ClassicEos {
+struct LinearEos {
   Real restDensity = 1000;  ///< rho0 [kg/m^3]
   Real stiffness = 100;     ///< k [m^2/s^2 = Pa m^3/kg], > 0
 
@@ -46,19 +47,19 @@ struct TaitEos {
   Real soundSpeed() const { return speedOfSound; }
 };
 
-using EquationOfState = std::variant<ClassicEos, TaitEos>;
+using EquationOfState = std::variant<LinearEos, TaitEos>;
 
-enum class EosChoice { Classic, Tait };
+enum class EosChoice { Linear, Tait };
 
 inline std::optional<EosChoice> parseEosChoice(std::string_view name) {
-  if (name == "classic") return EosChoice::Classic;
+  if (name == "linear") return EosChoice::Linear;
   if (name == "tait") return EosChoice::Tait;
   return std::nullopt;
 }
 
 /// The EOS `choice` with the stiffness that gives sound speed `soundSpeed`.
 inline EquationOfState makeEquationOfState(EosChoice choice, Real restDensity, Real soundSpeed) {
-  if (choice == EosChoice::Classic) return ClassicEos{restDensity, soundSpeed * soundSpeed};
+  if (choice == EosChoice::Linear) return LinearEos{restDensity, soundSpeed * soundSpeed};
   return TaitEos{restDensity, soundSpeed};
 }
 

@@ -65,14 +65,12 @@ struct ParameterChoice {
   Real cfl() const;
 };
 
-/// The largest CFL factors that stay stable (warned above).
-inline constexpr Real kStableWcsphCfl = Real(0.4);
-inline constexpr Real kStableDfsphCfl = Real(0.6);
-
-/// `base` supplies dx-independent settings (rest density, kernel, gravity,
-/// solver); its dx, eos, viscosity, time step, DFSPH tolerances and wall law
-/// are chosen.
-ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, PressureSolver solver,
+/// `solver` is a name of the solver registry, whose traits (speed of sound
+/// or not, stable CFL) steer the choice; throws std::invalid_argument for an
+/// unknown one. `base` supplies dx-independent settings (rest density,
+/// kernel, gravity); its dx, solver, eos, viscosity, time step, DFSPH
+/// tolerances and wall law are chosen.
+ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, const std::string& solver,
                                  const ParameterOverrides& overrides = {}, FluidParameters base = {});
 
 }  // namespace sph

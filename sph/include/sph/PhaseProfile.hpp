@@ -7,10 +7,10 @@
 
 namespace sph {
 
-enum class Phase { NeighborSearch, Density, Pressure, Forces, Integration, BoundaryForces, Guard, Count };
+enum class Phase { NeighborSearch, Density, Pressure, Forces, TimeStep, Integration, BoundaryForces, Guard, Count };
 
 inline constexpr std::array<std::string_view, static_cast<std::size_t>(Phase::Count)> kPhaseNames = {
-    "neighbor_search", "density", "pressure", "forces", "integration", "boundary_forces", "guard"};
+    "neighbor_search", "density", "pressure", "forces", "time_step", "integration", "boundary_forces", "guard"};
 
 struct PhaseProfile {
   std::array<double, static_cast<std::size_t>(Phase::Count)> seconds{};

@@ -1,4 +1,4 @@
-#include "sph/WallLaw.hpp"
+#include "sph/boundary/WallLaw.hpp"
 
 #include <algorithm>
 #include <cmath>

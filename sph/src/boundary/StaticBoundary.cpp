@@ -1,4 +1,4 @@
-#include "sph/StaticBoundary.hpp"
+#include "sph/boundary/StaticBoundary.hpp"
 
 #include <stdexcept>
 

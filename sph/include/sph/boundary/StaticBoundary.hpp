@@ -29,7 +29,7 @@
 #include <span>
 #include <vector>
 
-#include "sph/BoundaryVolumeCalibration.hpp"
+#include "sph/boundary/BoundaryVolumeCalibration.hpp"
 #include "sph/Real.hpp"
 #include "sph/UniformGrid.hpp"
 

@@ -19,7 +19,7 @@
 #include <span>
 #include <vector>
 
-#include "sph/BoundaryVolumeCalibration.hpp"
+#include "sph/boundary/BoundaryVolumeCalibration.hpp"
 #include "sph/Real.hpp"
 
 namespace sph {

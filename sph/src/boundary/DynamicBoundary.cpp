@@ -1,4 +1,4 @@
-#include "sph/DynamicBoundary.hpp"
+#include "sph/boundary/DynamicBoundary.hpp"
 
 namespace sph {
 

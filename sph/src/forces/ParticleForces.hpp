@@ -1,0 +1,108 @@
+#pragma once
+/// The "forces" and "reactions" stages, shared by every solver: one pass
+/// over each fluid particle's neighbours computes
+///
+///   a_i = g - sum_j pair(i, j) grad W_ij                    the solver's explicit
+///           - sum_b wall(p_i, p_b) psi_b grad W_ib          pressure term (may be none)
+///           + repulsion_i                                   boundary model
+///           + 2 nu m sum_j (v_j - v_i) lap W_ij / (rho_i + rho_j)   viscosity
+///           + friction_i - wall law_i                       boundary model
+///
+/// The viscosity is Mueller et al. 2003's Laplacian form (eq. 14, with their
+/// viscosity kernel's Laplacian, eq. 22) with the pair's mean density
+/// (rho_i + rho_j) / 2 in place of rho_j, as Monaghan's artificial
+/// viscosity: symmetric in i and j, so fluid-fluid friction conserves
+/// momentum (with 1 / rho_j alone a box ploughing into a blob lost 1.2 % of
+/// the total), and, unlike Mueller's a_i = f_i / rho_i, not amplified by
+/// rho0 / rho_i in thin spray (that let a splash leak through a SPHERIC wall).
+///
+/// A pressure form ("Term") is a type with
+///   static constexpr bool kPairs, kWalls;       which sums it has
+///   Real pair(p_i, rho_i, p_j, rho_j) const;   coefficient of grad W_ij
+///   Real wall(p_i, rho_i, p_b) const;          coefficient of psi_b grad W_ib
+/// (PressureForceMonaghan1992.hpp, PressureForceMuller2003.hpp; DFSPH's has
+/// no pair term: its pressure is implicit). Every per-particle sum runs over
+/// the neighbour lists in their fixed order on one thread.
+
+#include <variant>
+
+#include "sph/Fluid.hpp"
+#include "sph/Neighborhood.hpp"
+#include "sph/StepPipeline.hpp"
+#include "sph/boundary/BoundaryModel.hpp"
+
+namespace sph {
+
+namespace detail {
+
+template <bool kViscous, class Term, class Kernels, class Boundary>
+void forcePass(StepContext& ctx, const Term& term, const RepulsionPolicy& repulsion, const Kernels& kernels,
+               Boundary& boundary) {
+  Fluid& fluid = ctx.fluid;
+  const Vec3* x = fluid.positions().data();
+  const Vec3* v = fluid.velocities().data();
+  const Real* rho = fluid.densities().data();
+  const Real* p = fluid.pressures().data();
+  Vec3* a = fluid.accelerations().data();
+  const Real m = fluid.mass();
+  const Real nu = ctx.parameters.viscosity;
+  const Vec3 g = ctx.parameters.gravity;
+  const NeighborList& pairs = ctx.neighbors.fluid();
+  const Neighborhood& neighbors = ctx.neighbors;
+  const auto views = boundary.views();
+  const auto& gradW = kernels.gradient;
+  const auto& viscW = kernels.viscosity;
+  boundary.beginForces(fluid.size());
+  ctx.executor.forEach(fluid.size(), [&](std::size_t i) {
+    const Vec3 xi = x[i];
+    const Vec3 vi = v[i];
+    const Real pi = p[i];
+    const Real rhoi = rho[i];
+    Vec3 pressureSum = Vec3::Zero();   // sum_j pair(i, j) grad W_ij
+    Vec3 viscositySum = Vec3::Zero();  // sum_j (v_j - v_i) lap W_ij / (rho_i + rho_j)
+    for (const std::uint32_t j : pairs.of(i)) {
+      const Vec3 rij = xi - x[j];
+      const Real r = rij.norm();
+      if constexpr (Term::kPairs) pressureSum += term.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
+      if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / (rhoi + rho[j])) * (v[j] - vi);
+    }
+    const auto terms = boundary.template forceTerms<kViscous>(views, i, xi, vi, pi, rhoi, term, repulsion, kernels,
+                                                              neighbors);
+    Vec3 ai = g - pressureSum - terms.pressure + terms.repulsion;
+    if constexpr (kViscous) ai += (Real(2) * nu * m) * viscositySum + terms.friction;
+    boundary.applyWallLaw(i, vi, terms, ai);
+    a[i] = ai;
+  });
+}
+
+}  // namespace detail
+
+/// The "forces" stage with the solver's pressure form `term` and repulsion policy.
+template <class Term>
+void computeParticleForces(StepContext& ctx, const Term& term, const RepulsionPolicy& repulsion) {
+  ctx.neighbors.exchange({"position", "velocity", "density", "pressure"});
+  const bool viscous = ctx.parameters.viscosity > 0 || ctx.parameters.effectiveWallViscosity() > 0;
+  std::visit(
+      [&](const auto& kernels, auto& boundary) {
+        if (viscous)
+          detail::forcePass<true>(ctx, term, repulsion, kernels, boundary);
+        else
+          detail::forcePass<false>(ctx, term, repulsion, kernels, boundary);
+      },
+      ctx.kernels, ctx.boundary);
+}
+
+/// The "reactions" stage: the boundary model gathers the reaction of the
+/// same terms on its particles.
+template <class Term>
+void computeParticleReactions(StepContext& ctx, const Term& term, const RepulsionPolicy& repulsion) {
+  const Fluid& fluid = ctx.fluid;
+  std::visit(
+      [&](const auto& kernels, auto& boundary) {
+        boundary.gatherReactions(term, repulsion, fluid.positions(), fluid.velocities(), fluid.densities(),
+                                 fluid.pressures(), fluid.mass(), kernels, ctx.neighbors, ctx.executor, ctx.step + 1);
+      },
+      ctx.kernels, ctx.boundary);
+}
+
+}  // namespace sph

@@ -1,0 +1,343 @@
+// Divergence-free SPH:
+//   J. Bender, D. Koschier, "Divergence-free smoothed particle
+//   hydrodynamics", SCA 2015, 147-155, doi:10.1145/2786784.2786796, and
+//   J. Bender, D. Koschier, "Divergence-free SPH for incompressible and
+//   viscous fluids", IEEE TVCG 23 (2017) 1193-1206,
+//   doi:10.1109/TVCG.2016.2578335, Algorithm 1,
+// with the boundary model's particles (static walls and moving bodies).
+//
+// Its stages, rotated so that the step starts from positions as WCSPH's:
+//   pressure        alpha_i (eq. 11 of 2017) and the divergence solve: v such
+//                   that D rho / Dt -> 0 (with the last step's dt)
+//   forces          the non-pressure accelerations: gravity, viscosity, the
+//                   boundary's friction and, in spray only, repulsion
+//   time step       CFL on the flow speed (no speed of sound)
+//   kick            v* = v + dt a
+//   pressure solve  the density solve: v* such that rho_i + dt D rho*/Dt -> rho0,
+//                   then p_i and the impulses' reaction on walls and bodies
+//   drift           x += dt v*
+//
+// Both solves are Jacobi iterations of the same pressure impulse
+//   v_i -= sum_j m (s_i / rho_i + s_j / rho_j) grad W_ij
+//          + sum_b rho0 psi_b (s_i / rho_i) grad W_ib
+// with s_i = omega alpha_i e_i / dt (density error e_i, eq. 12) or
+// s_i = omega alpha_i (D rho_i / Dt) (divergence, eq. 9; only where the
+// neighbourhood is nearly full, not at the free surface), each clamped so that
+// the step's summed pressure stays >= 0 (an over-pushed particle gives
+// pressure back; a free surface never pulls); the errors that decide
+// convergence count compression only; and
+//   alpha_i = rho_i / (|sum_j m grad W_ij + sum_b rho0 psi_b grad W_ib|^2
+//                      + sum_j |m grad W_ij|^2),
+// which makes one impulse remove particle i's own error when its neighbours
+// carry none. Every pair term is antisymmetric, and boundary particle b takes
+// the reaction m rho0 psi_b (s_i / rho_i) grad W_ib of each impulse, so the
+// momentum the fluid loses is what bodies gain. The pressure is
+// p_i = rho_i kappa_i with kappa_i the sum of s_i / dt over both solves (the
+// divergence solve's impulses rescaled to this step's dt).
+//
+// The kernel gradients of the step's pairs are computed once, with the
+// factors, and read by every iteration, which only moves velocities: the
+// same results bit for bit, 3.5x less time in the solves. Sums that decide
+// convergence are taken in fixed blocks: results do not depend on the
+// thread count.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "../forces/ParticleForces.hpp"
+#include "sph/Fluid.hpp"
+#include "sph/solvers/PressureSolver.hpp"
+
+namespace sph {
+
+namespace {
+
+/// Fluid and boundary neighbours below this: a thin neighbourhood, the free
+/// surface (about 33 is a full one at r_c = 2 dx), where the divergence is
+/// not corrected (as in the reference implementation).
+constexpr std::size_t kFullNeighbourhood = 20;
+/// Below this: a droplet, which feels the static walls' repulsion: the
+/// density constraint cannot hold a pressureless splash particle (measured:
+/// one crossed the SPHERIC tank's side wall). In the bulk the repulsion would
+/// double the pressure (a floating box rode on it at draft -0.001 m); from
+/// bodies, the thin surface layer around a floating box lifted it (draft
+/// 0.034 m against 0.050 m); with 20, the dam-break front, a thin sheet,
+/// felt it and led the experiment by RMS 0.46 a instead of 0.32 a.
+constexpr RepulsionPolicy kRepulsion{false, 8};
+
+/// No explicit pressure term: DFSPH's pressure acts through its impulses.
+struct NoExplicitPressure {
+  static constexpr bool kPairs = false, kWalls = false;
+  Real pair(Real, Real, Real, Real) const { return 0; }
+  Real wall(Real, Real, Real) const { return 0; }
+};
+
+/// Mean of values in double, the same for every thread count.
+double deterministicMean(const Executor& executor, std::span<const Real> values) {
+  if (values.empty()) return 0;
+  return executor.deterministicSum(values.size(), [&](std::size_t i) { return values[i]; }) / double(values.size());
+}
+
+class DivergenceFreeSph final : public PressureSolver {
+ public:
+  explicit DivergenceFreeSph(ParticleStore& fluid)
+      : m_factor(fluid.addField<Real>("dfsph_factor", Real(0))),
+        m_impulse(fluid.addField<Real>("dfsph_impulse", Real(0))),
+        m_densityImpulse(fluid.addField<Real>("dfsph_density_impulse", Real(0))),
+        m_divergenceImpulse(fluid.addField<Real>("dfsph_divergence_impulse", Real(0))) {}
+
+  void computePressure(StepContext& ctx) override;
+  void computeForces(StepContext& ctx) override { computeParticleForces(ctx, NoExplicitPressure{}, kRepulsion); }
+  void computeReactions(StepContext& ctx) override { computeParticleReactions(ctx, NoExplicitPressure{}, kRepulsion); }
+  Real signalSpeed(const FluidParameters& /*parameters*/) const override { return 0; }
+  bool hasImplicitSolve() const override { return true; }
+  void solve(StepContext& ctx) override;
+  // Its Jacobi iterations read the neighbours' v and s anew each time
+  // (Neighborhood::exchange() in correctDivergence() and correctDensity()).
+  StageFields pressureFields() const override {
+    return {{"dfsph_factor", "velocity", "dfsph_divergence_impulse"}, {"position", "density", "velocity"}};
+  }
+  StageFields solveFields() const override {
+    return {{"velocity", "pressure", "dfsph_density_impulse"}, {"velocity", "density"}};
+  }
+
+ private:
+  template <class Kernels, class Boundary>
+  void computeFactors(StepContext& ctx, const Kernels& kernels, const Boundary& boundary);
+  /// Jacobi iterations that remove the velocity divergence (`dt` of the last
+  /// step) or the predicted compression (`dt` of this one); return the
+  /// iterations and the mean error reached.
+  template <class Boundary>
+  std::pair<int, double> correctDivergence(StepContext& ctx, const Boundary& boundary, Real dt);
+  template <class Boundary>
+  std::pair<int, double> correctDensity(StepContext& ctx, const Boundary& boundary, Real dt);
+  /// v_i -= sum_j m (s_i / rho_i + s_j / rho_j) grad W_ij + the boundary's
+  /// part; adds s to `total`.
+  template <class Boundary>
+  void applyImpulse(StepContext& ctx, const Boundary& boundary, FieldId<Real> total);
+  /// D rho_i / Dt = sum_j m (v_i - v_j) . grad W_ij + the boundary's part.
+  template <class Boundary>
+  Real densityRate(const StepContext& ctx, const Boundary& boundary, const typename Boundary::Views& views,
+                   std::size_t i, const Vec3* v) const;
+  /// The pressure the step's impulses amount to over `dt`, kappa_i / dt.
+  Real pressureOverDt(const Real* kappaDensity, const Real* kappaDivergence, Real divergenceScale, std::size_t i) const {
+    return kappaDensity[i] + divergenceScale * kappaDivergence[i];
+  }
+
+  // alpha_i, this iteration's s_i, and the step's summed s_i of each solve
+  // (divergence with the last step's dt, density with this one's).
+  FieldId<Real> m_factor, m_impulse, m_densityImpulse, m_divergenceImpulse;
+  /// grad W of every fluid pair of the step, in the neighbour list's order,
+  /// and the boundary model's cache of its pairs.
+  std::vector<Vec3> m_fluidGradients;
+  BoundaryAkinci2012::GradientCache m_boundaryGradients;
+  Real m_divergenceDt = 0;  ///< the dt the step's divergence solve used
+};
+
+void DivergenceFreeSph::computePressure(StepContext& ctx) {
+  std::visit(
+      [&](const auto& kernels, const auto& boundary) {
+        computeFactors(ctx, kernels, boundary);
+        m_stats = SolverStats{};
+        m_divergenceDt = ctx.lastTimeStep;
+        if (ctx.parameters.incompressible.divergenceSolve && ctx.step > 0) {
+          const auto [iterations, error] = correctDivergence(ctx, boundary, ctx.lastTimeStep);
+          m_stats.divergenceIterations = iterations;
+          m_stats.divergenceError = error;
+        } else {
+          auto kappa = ctx.fluid.store().get(m_divergenceImpulse);
+          std::fill(kappa.begin(), kappa.end(), Real(0));
+        }
+      },
+      ctx.kernels, ctx.boundary);
+}
+
+void DivergenceFreeSph::solve(StepContext& ctx) {
+  const Real dt = ctx.dt;
+  std::visit(
+      [&](const auto& kernels, auto& boundary) {
+        const auto [iterations, error] = correctDensity(ctx, boundary, dt);
+        m_stats.densityIterations = iterations;
+        m_stats.densityError = error;
+        // Both solves' impulses over this step: p = rho (kappa_density + kappa_divergence dt' / dt).
+        ParticleStore& store = ctx.fluid.store();
+        const Real* rho = ctx.fluid.densities().data();
+        const Real* kappa = store.get(m_densityImpulse).data();
+        const Real* kappaDivergence = store.get(m_divergenceImpulse).data();
+        const Real divergenceScale = m_divergenceDt / dt;
+        Real* p = ctx.fluid.pressures().data();
+        ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
+          p[i] = rho[i] * pressureOverDt(kappa, kappaDivergence, divergenceScale, i);
+        });
+        boundary.addImpulseReactions(ctx.fluid.positions(), ctx.fluid.densities(), ctx.fluid.mass(), kernels,
+                                     ctx.neighbors, ctx.executor, [&](std::size_t i) {
+                                       return pressureOverDt(kappa, kappaDivergence, divergenceScale, i);
+                                     });
+      },
+      ctx.kernels, ctx.boundary);
+}
+
+template <class Kernels, class Boundary>
+void DivergenceFreeSph::computeFactors(StepContext& ctx, const Kernels& kernels, const Boundary& boundary) {
+  ctx.neighbors.exchange({"position", "density"});
+  const Vec3* x = ctx.fluid.positions().data();
+  const Real* rho = ctx.fluid.densities().data();
+  Real* alpha = ctx.fluid.store().get(m_factor).data();
+  const Real m = ctx.fluid.mass();
+  const Real dx = ctx.parameters.particleSpacing;
+  const NeighborList& pairs = ctx.neighbors.fluid();
+  const auto views = boundary.views();
+  m_fluidGradients.resize(pairs.pairCount());
+  boundary.resizeGradients(m_boundaryGradients, ctx.neighbors);
+  const auto& gradW = kernels.gradient;
+  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
+    const Vec3 xi = x[i];
+    Vec3 sum = Vec3::Zero();
+    Real squares = 0;
+    Vec3* fluidGradients = m_fluidGradients.data() + pairs.offsets[i];
+    for (const std::uint32_t j : pairs.of(i)) {
+      const Vec3 rij = xi - x[j];
+      const Vec3 gradient = gradW.gradient(rij, rij.norm());
+      *fluidGradients++ = gradient;
+      const Vec3 g = m * gradient;
+      sum += g;
+      squares += g.squaredNorm();
+    }
+    boundary.addGradients(views, i, xi, kernels, ctx.neighbors, m_boundaryGradients, sum);
+    const Real denominator = sum.squaredNorm() + squares;
+    // An isolated particle has no neighbour to push: no correction.
+    alpha[i] = denominator > Real(1e-6) * m * m / (dx * dx * dx * dx) ? rho[i] / denominator : Real(0);
+  });
+}
+
+template <class Boundary>
+void DivergenceFreeSph::applyImpulse(StepContext& ctx, const Boundary& boundary, FieldId<Real> total) {
+  ctx.neighbors.exchange({"dfsph_impulse"});
+  ParticleStore& store = ctx.fluid.store();
+  Vec3* v = ctx.fluid.velocities().data();
+  const Real* rho = ctx.fluid.densities().data();
+  const Real* s = store.get(m_impulse).data();
+  const Real m = ctx.fluid.mass();
+  const NeighborList& pairs = ctx.neighbors.fluid();
+  const auto views = boundary.views();
+  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
+    const Real si = s[i] / rho[i];
+    Vec3 dv = Vec3::Zero();
+    const Vec3* fluidGradients = m_fluidGradients.data() + pairs.offsets[i];
+    for (const std::uint32_t j : pairs.of(i)) dv += (m * (si + s[j] / rho[j])) * *fluidGradients++;
+    boundary.addImpulse(views, i, si, ctx.neighbors, m_boundaryGradients, dv);
+    v[i] -= dv;
+  });
+  // The step's sum of s, kept in the caller's units (see correctDensity).
+  Real* sum = store.get(total).data();
+  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { sum[i] += s[i]; });
+}
+
+template <class Boundary>
+Real DivergenceFreeSph::densityRate(const StepContext& ctx, const Boundary& boundary,
+                                    const typename Boundary::Views& views, std::size_t i, const Vec3* v) const {
+  const NeighborList& pairs = ctx.neighbors.fluid();
+  const Real m = ctx.fluid.mass();
+  const Vec3 vi = v[i];
+  Real rate = 0;
+  const Vec3* fluidGradients = m_fluidGradients.data() + pairs.offsets[i];
+  for (const std::uint32_t j : pairs.of(i)) rate += m * (vi - v[j]).dot(*fluidGradients++);
+  boundary.addDensityRate(views, i, vi, ctx.neighbors, m_boundaryGradients, rate);
+  return rate;
+}
+
+template <class Boundary>
+std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const Boundary& boundary, Real dt) {
+  const auto& settings = ctx.parameters.incompressible;
+  const Real rho0 = ctx.parameters.restDensity;
+  ParticleStore& store = ctx.fluid.store();
+  const Vec3* v = ctx.fluid.velocities().data();
+  const Real* rho = ctx.fluid.densities().data();
+  const Real* alpha = store.get(m_factor).data();
+  Real* s = store.get(m_impulse).data();
+  Real* kappa = store.get(m_densityImpulse).data();  // sum of s / dt = p / rho
+  const auto views = boundary.views();
+  const std::size_t n = ctx.fluid.size();
+  std::vector<Real> error(n, Real(0));
+  const Real omega = settings.relaxation;
+
+  // Warm start: the last step's pressure, as an impulse of this dt.
+  const Real warm = ctx.step > 0 ? settings.warmStart : Real(0);
+  ctx.executor.forEach(n, [&](std::size_t i) {
+    s[i] = warm * kappa[i] * dt;
+    kappa[i] = 0;
+  });
+  if (warm > 0) applyImpulse(ctx, boundary, m_densityImpulse);
+
+  int iterations = 0;
+  double mean = 0;
+  for (;; ++iterations) {
+    ctx.neighbors.exchange({"velocity"});
+    ctx.executor.forEach(n, [&](std::size_t i) {
+      const Real predicted = rho[i] + dt * densityRate(ctx, boundary, views, i, v);
+      const Real e = predicted - rho0;
+      error[i] = std::max(e, Real(0));  // compression only: free surfaces may expand
+      // An expanding particle gives back pressure, but never more than
+      // it has: the pressure stays >= 0 (no tension at free surfaces).
+      s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
+    });
+    mean = deterministicMean(ctx.executor, error) / rho0;
+    if ((iterations >= settings.minIterations && mean <= settings.densityTolerance) ||
+        iterations >= settings.maxIterations)
+      break;
+    applyImpulse(ctx, boundary, m_densityImpulse);
+  }
+  // The impulses summed s; as a pressure: kappa = sum s / dt, p = rho kappa.
+  ctx.executor.forEach(n, [&](std::size_t i) { kappa[i] /= dt; });
+  return {iterations, mean};
+}
+
+template <class Boundary>
+std::pair<int, double> DivergenceFreeSph::correctDivergence(StepContext& ctx, const Boundary& boundary, Real dt) {
+  const auto& settings = ctx.parameters.incompressible;
+  const Real rho0 = ctx.parameters.restDensity;
+  ParticleStore& store = ctx.fluid.store();
+  const Vec3* v = ctx.fluid.velocities().data();
+  const Real* alpha = store.get(m_factor).data();
+  Real* s = store.get(m_impulse).data();
+  Real* kappa = store.get(m_divergenceImpulse).data();  // sum of s / dt
+  const auto views = boundary.views();
+  const std::size_t n = ctx.fluid.size();
+  std::vector<Real> error(n, Real(0));
+  const Real omega = settings.relaxation;
+  auto full = [&](std::size_t i) { return ctx.neighbors.count(i) >= kFullNeighbourhood; };
+
+  const Real warm = ctx.step > 0 ? settings.warmStart : Real(0);
+  ctx.executor.forEach(n, [&](std::size_t i) {
+    s[i] = full(i) ? warm * kappa[i] * dt : Real(0);
+    kappa[i] = 0;
+  });
+  if (warm > 0) applyImpulse(ctx, boundary, m_divergenceImpulse);
+
+  int iterations = 0;
+  double mean = 0;
+  for (;; ++iterations) {
+    ctx.neighbors.exchange({"velocity"});
+    ctx.executor.forEach(n, [&](std::size_t i) {
+      const Real rate = full(i) ? densityRate(ctx, boundary, views, i, v) : Real(0);
+      error[i] = dt * std::max(rate, Real(0));
+      s[i] = std::max(omega * alpha[i] * rate, -kappa[i]);  // as in correctDensity: pressure stays >= 0
+    });
+    mean = deterministicMean(ctx.executor, error) / rho0;
+    if (mean <= settings.divergenceTolerance || iterations >= settings.maxIterations) break;
+    applyImpulse(ctx, boundary, m_divergenceImpulse);
+  }
+  ctx.executor.forEach(n, [&](std::size_t i) { kappa[i] /= dt; });
+  return {iterations, mean};
+}
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> makeDivergenceFreeSph(ParticleStore& fluid, const FluidParameters& /*parameters*/) {
+  return std::make_unique<DivergenceFreeSph>(fluid);
+}
+
+}  // namespace sph
