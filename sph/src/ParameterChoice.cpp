@@ -20,7 +20,7 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0) {
 }  // namespace
 
 ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, const std::string& solver,
-                                 const ParameterOverrides& overrides, FluidParameters base) {
+                                 const ParameterOverrides& overrides, FluidParameters base, Real defaultAlpha) {
   const SolverEntry* entry = findSolver(solver);
   if (!entry) throw std::invalid_argument("unknown solver '" + solver + "'");
   const SolverTraits& traits = entry->traits;
@@ -53,7 +53,7 @@ ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, const 
   // An incompressible solver has no speed of sound: its viscosity is that of
   // a c0 = 10 U fluid.
   const Real viscousSpeed = traits.hasSoundSpeed ? c0 : Real(10) * u;
-  choice.alpha = overrides.alpha ? *overrides.alpha : Real(0.1);
+  choice.alpha = overrides.alpha ? *overrides.alpha : defaultAlpha;
   p.viscosity = overrides.viscosity ? *overrides.viscosity : choice.alpha * h * viscousSpeed / Real(10);
   const Real stableCfl = traits.stableCfl;
   const Real cfl = overrides.cfl ? *overrides.cfl : Real(0.4);

@@ -7,17 +7,13 @@
 #include <cmath>
 
 #include "FloatingBox.hpp"
+#include "SceneUnderTest.hpp"
 #include "sph/BoxSampling.hpp"
 #include "sph/coupling/BodySampling.hpp"
 #include "sph/coupling/FluidBodyCoupling.hpp"
 
 namespace sph::scenes {
 namespace {
-
-double tiltDegrees(const Eigen::Quaternion<Real>& q) {
-  const Vec3 up = q * Vec3::UnitZ();
-  return std::acos(std::clamp(double(up.z()), -1.0, 1.0)) * 180.0 / M_PI;
-}
 
 TEST(FreeFlight, BoxMovesUniformlyAndItsParticlesMoveWithIt) {
   // Given a box in a world without gravity, with an initial velocity
@@ -101,33 +97,35 @@ TEST(ActionReaction, BoxHittingABlobConservesMomentum) {
   EXPECT_LT((momentum() - before).norm() / before.norm(), 1e-4);
 }
 
-FloatingBoxDef coarseTank() {
-  FloatingBoxDef def;
-  def.particleSpacing = Real(0.04);
-  def.threads = 2;
-  return def;
+RunSettings coarseTank(double dx = 0.04) {
+  RunSettings run = defaultRun<FloatingBoxScene>(2);
+  run.particleSpacing = dx;
+  return run;
 }
+
+using Floating = SceneUnderTest<FloatingBoxScene>;
 
 TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
   // Given a box held fixed in the middle of still water, dx = 0.02 m
-  FloatingBoxDef def = coarseTank();
-  def.particleSpacing = Real(0.02);
-  def.tank = Vec3(0.6, 0.6, 0.5);
-  def.waterDepth = Real(0.4);
-  def.boxSize = Vec3(0.3, 0.3, 0.12);
-  def.boxZ = Real(0.2);
-  def.fixedBoxes = true;
-  def.artificialViscosity = 1;  // still water: settle fast
-  auto scene = buildFloatingBox(def);
+  FloatingBoxScene held;
+  held.tank = Vec3d(0.6, 0.6, 0.5);
+  held.waterDepth = 0.4;
+  held.boxSize = Vec3d(0.3, 0.3, 0.12);
+  held.boxZ = 0.2;
+  held.hold = true;
+  RunSettings run = coarseTank(0.02);
+  run.alpha = 1;  // still water: settle fast
+  auto scene = buildScene(held, run);
+  Simulation& sim = scene->simulation();
   // When the water settles for 1 s, then averaging the next 0.5 s
   Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
   int samples = 0;
-  while (scene->simulation->time() < 1.5) {
-    const auto failure = scene->coupling->step();
+  while (sim.time() < 1.5) {
+    const auto failure = scene->step();
     ASSERT_FALSE(failure.has_value()) << failure->message;
-    if (scene->simulation->time() > 1.0) {
-      force += scene->simulation->bodies().force(0).cast<double>();
-      torque += scene->simulation->bodies().torque(0).cast<double>();
+    if (sim.time() > 1.0) {
+      force += sim.bodies().force(0).cast<double>();
+      torque += sim.bodies().torque(0).cast<double>();
       ++samples;
     }
   }
@@ -149,31 +147,35 @@ struct FloatCase {
 
 class FloatingBoxAt : public ::testing::TestWithParam<FloatCase> {};
 
-TEST_P(FloatingBoxAt, SettlesAtTheArchimedesDraftAndStaysUpright) {
-  // Given a 0.4 x 0.4 x 0.1 m box of density 500 dropped onto the surface
-  FloatingBoxDef def = coarseTank();
-  def.particleSpacing = Real(GetParam().dx);
-  def.timeStepScale = Real(GetParam().timeStepScale);
-  auto scene = buildFloatingBox(def);
-  // When it floats for 2 s
+/// The mean draft of box 0 over (from, to] s, sampled every `every` steps.
+double meanDraft(Floating& scene, double from, double to, std::uint64_t every) {
+  Simulation& sim = scene.simulation();
   double draftSum = 0;
   int samples = 0;
-  while (scene->simulation->time() < 2.0) {
-    const auto failure = scene->coupling->step();
-    ASSERT_FALSE(failure.has_value()) << failure->message;
-    if (scene->simulation->time() > 1.5 && scene->simulation->stepCount() % 20 == 0) {
-      draftSum += draft(*scene, 0);
+  while (sim.time() < to) {
+    const auto failure = scene.step();
+    if (failure) throw std::runtime_error(failure->message);
+    if (sim.time() > from && sim.stepCount() % every == 0) {
+      draftSum += scene.scene.draft(*scene.instance, 0);
       ++samples;
     }
   }
-  // Then its mean draft over the last 0.5 s is (rho_b / rho0) h = 0.05 m,
-  // within 5 % or half a particle spacing
+  return draftSum / samples;
+}
+
+TEST_P(FloatingBoxAt, SettlesAtTheArchimedesDraftAndStaysUpright) {
+  // Given a 0.4 x 0.4 x 0.1 m box of density 500 dropped onto the surface
+  FloatingBoxScene box;
+  box.timeStepScale = GetParam().timeStepScale;
+  auto scene = buildScene(box, coarseTank(GetParam().dx));
+  // When it floats for 2 s, the mean draft over the last 0.5 s
+  const double draft = meanDraft(*scene, 1.5, 2.0, 20);
+  // Then it is (rho_b / rho0) h = 0.05 m, within 5 % or half a particle spacing
   const double expected = 0.5 * 0.1;
-  const double tolerance = std::max(0.05 * expected, 0.5 * def.particleSpacing);
-  EXPECT_NEAR(draftSum / samples, expected, tolerance);
+  EXPECT_NEAR(draft, expected, std::max(0.05 * expected, 0.5 * GetParam().dx));
   // and it floats upright
-  EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
-  EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.1);
+  EXPECT_LT(tiltDegrees(scene->world().orientation(0)), 2.0);
+  EXPECT_LT(scene->world().linearVelocity(0).norm(), 0.1);
 }
 
 // Two resolutions at the default time step, two time-step factors at one.
@@ -186,84 +188,80 @@ INSTANTIATE_TEST_SUITE_P(ResolutionsAndTimeSteps, FloatingBoxAt,
 
 TEST(FloatingBoxDfsph, SettlesAtTheArchimedesDraftAsWithWcsph) {
   // Given the floating-box test's box, with the incompressible solver
-  FloatingBoxDef def = coarseTank();
-  def.solver = "dfsph";
-  auto scene = buildFloatingBox(def);
-  double draftSum = 0;
-  int samples = 0;
-  while (scene->simulation->time() < 2.0) {
-    const auto failure = scene->coupling->step();
-    ASSERT_FALSE(failure.has_value()) << failure->message;
-    if (scene->simulation->time() > 1.5) {
-      draftSum += draft(*scene, 0);
-      ++samples;
-    }
-  }
+  RunSettings run = coarseTank();
+  run.solver = "dfsph";
+  auto scene = buildScene(FloatingBoxScene{}, run);
+  const double draft = meanDraft(*scene, 1.5, 2.0, 1);
   // Then it floats upright at the Archimedes draft, within the WCSPH test's
   // tolerance (measured 0.032 m against 0.050 m, 0.049 m on free-slip tank
   // walls: at dx 0.04 m the DFSPH box still creeps up at ~3 mm/s at t = 2 s,
   // so the tank's friction shifts the mean; WCSPH 0.042 m either way)
   const double expected = 0.5 * 0.1;
-  EXPECT_NEAR(draftSum / samples, expected, std::max(0.05 * expected, 0.5 * def.particleSpacing));
-  EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
-  EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.1);
+  EXPECT_NEAR(draft, expected, std::max(0.05 * expected, 0.5 * run.particleSpacing));
+  EXPECT_LT(tiltDegrees(scene->world().orientation(0)), 2.0);
+  EXPECT_LT(scene->world().linearVelocity(0).norm(), 0.1);
 }
 
 /// Fluid particles inside body 0 of the scene.
-int fluidInside(const FloatingBox& scene) {
-  const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(scene.world->definition(0).shape).size;
-  const auto q = scene.world->orientation(0);
-  const Vec3 c = scene.world->position(0);
+int fluidInside(Floating& scene) {
+  const coupling::RigidBodyWorld& world = scene.world();
+  const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(world.definition(0).shape).size;
+  const auto q = world.orientation(0);
+  const Vec3 c = world.position(0);
   int inside = 0;
-  for (const Vec3& x : scene.simulation->positions())
+  for (const Vec3& x : scene.simulation().positions())
     inside += ((q.conjugate() * (x - c)).cwiseAbs().array() < half.array()).all() ? 1 : 0;
   return inside;
 }
 
 TEST(SinkingBox, ComesToRestOnTheFloorThroughBulletContact) {
   // Given a 0.2 m cube of density 2000 placed on the surface of water 0.4 m deep
-  FloatingBoxDef def = coarseTank();
-  def.tank = Vec3(0.6, 0.6, 0.7);
-  def.waterDepth = Real(0.4);
-  def.boxSize = Vec3::Constant(Real(0.2));
-  def.boxDensity = 2000;
-  auto scene = buildFloatingBox(def);
+  FloatingBoxScene cube;
+  cube.tank = Vec3d(0.6, 0.6, 0.7);
+  cube.waterDepth = 0.4;
+  cube.boxSize = Vec3d::Constant(0.2);
+  cube.boxDensity = 2000;
+  const RunSettings run = coarseTank();
+  auto scene = buildScene(cube, run);
   // When it sinks for 1.5 s (it lands at about 1.1 s)
-  while (scene->simulation->time() < 1.5) {
-    const auto failure = scene->coupling->step();
+  while (scene->simulation().time() < 1.5) {
+    const auto failure = scene->step();
     ASSERT_FALSE(failure.has_value()) << failure->message;
   }
   // Then it rests on the floor, held by Bullet's contact: its collision
   // shape, grown by the contact margin dx/2, touches the floor (a fluid film
   // carrying it would leave it higher or moving)
-  const double margin = scene->world->definition(0).contactMargin;
-  EXPECT_NEAR(scene->world->position(0).z(), 0.1 + margin, 0.1 * def.particleSpacing);
-  EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.01);
-  EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
+  const coupling::RigidBodyWorld& world = scene->world();
+  const double margin = world.definition(0).contactMargin;
+  EXPECT_NEAR(world.position(0).z(), 0.1 + margin, 0.1 * run.particleSpacing);
+  EXPECT_LT(world.linearVelocity(0).norm(), 0.01);
+  EXPECT_LT(tiltDegrees(world.orientation(0)), 2.0);
   // and no fluid particle is inside it, or below the floor
   EXPECT_EQ(fluidInside(*scene), 0);
-  for (const Vec3& x : scene->simulation->positions()) ASSERT_GT(x.z(), 0.0f);
+  for (const Vec3& x : scene->simulation().positions()) ASSERT_GT(x.z(), 0.0f);
 }
 
 TEST(LightBox, DroppedOntoTheWaterSettlesWithoutJitter) {
   // Given a 0.4 x 0.4 x 0.1 m box of density 300 released 0.1 m above the water
-  FloatingBoxDef def = coarseTank();
-  def.tank = Vec3(0.8, 0.8, 0.8);
-  def.waterDepth = Real(0.4);
-  def.boxDensity = 300;
+  FloatingBoxScene light;
+  light.tank = Vec3d(0.8, 0.8, 0.8);
+  light.waterDepth = 0.4;
+  light.boxDensity = 300;
   const double drop = 0.1;
-  def.boxZ = Real(0.4 + 0.05 + drop);
-  auto scene = buildFloatingBox(def);
-  const double start = scene->world->position(0).z();
+  light.boxZ = 0.4 + 0.05 + drop;
+  const RunSettings run = coarseTank();
+  auto scene = buildScene(light, run);
+  const coupling::RigidBodyWorld& world = scene->world();
+  const double start = world.position(0).z();
   // When it falls in and floats for 2.5 s
   double fastest = 0, highest = 0;
   std::vector<double> late;
-  while (scene->simulation->time() < 2.5) {
-    const auto failure = scene->coupling->step();
+  while (scene->simulation().time() < 2.5) {
+    const auto failure = scene->step();
     ASSERT_FALSE(failure.has_value()) << failure->message;
-    fastest = std::max(fastest, double(scene->world->linearVelocity(0).norm()));
-    highest = std::max(highest, double(scene->world->position(0).z()));
-    if (scene->simulation->time() > 2.0) late.push_back(scene->world->position(0).z());
+    fastest = std::max(fastest, double(world.linearVelocity(0).norm()));
+    highest = std::max(highest, double(world.position(0).z()));
+    if (scene->simulation().time() > 2.0) late.push_back(world.position(0).z());
   }
   // Then it never moves faster than its free-fall speed at the surface
   // (+10 %), never rises above where it started (it does not fly off),
@@ -272,10 +270,10 @@ TEST(LightBox, DroppedOntoTheWaterSettlesWithoutJitter) {
   // and over the last 0.5 s it is still: its height varies by less than a
   // tenth of a spacing, it floats upright at the Archimedes draft 0.03 m
   const auto [low, high] = std::minmax_element(late.begin(), late.end());
-  EXPECT_LT(*high - *low, 0.1 * def.particleSpacing);
-  EXPECT_LT(scene->world->linearVelocity(0).norm(), 0.05);
-  EXPECT_LT(tiltDegrees(scene->world->orientation(0)), 2.0);
-  EXPECT_NEAR(draft(*scene, 0), 0.3 * 0.1, std::max(0.05 * 0.03, 0.5 * def.particleSpacing));
+  EXPECT_LT(*high - *low, 0.1 * run.particleSpacing);
+  EXPECT_LT(world.linearVelocity(0).norm(), 0.05);
+  EXPECT_LT(tiltDegrees(world.orientation(0)), 2.0);
+  EXPECT_NEAR(scene->scene.draft(*scene->instance, 0), 0.3 * 0.1, std::max(0.05 * 0.03, 0.5 * run.particleSpacing));
   EXPECT_EQ(fluidInside(*scene), 0);
 }
 

@@ -7,51 +7,55 @@
 #include <fstream>
 
 #include "DamBreakOnObstacle.hpp"
+#include "SceneUnderTest.hpp"
+#include "sph/FluidDiagnostics.hpp"
 
 namespace sph::scenes {
 namespace {
 
 TEST(DamBreakOnObstacle, BuildsTheBenchmarkGeometry) {
-  DamBreakOnObstacleDef def;
-  def.particleSpacing = Real(0.55 / 10);
-  def.threads = 1;
-  const auto scene = buildDamBreakOnObstacle(def);
+  RunSettings run = defaultRun<DamBreakOnObstacleScene>();
+  run.particleSpacing = 0.55 / 10;
+  const auto built = buildScene(DamBreakOnObstacleScene{}, run);
+  const DamBreakOnObstacleScene& scene = built->scene;
   // The column holds rho0 * 1.228 * 1 * 0.55 of water (to the rounding of whole layers)
-  const double mass = totalMass(*scene->simulation);
+  const double mass = totalMass(built->simulation());
   EXPECT_NEAR(mass, 1000.0 * 1.228 * 1.0 * 0.55, 0.06 * 1000.0 * 1.228 * 0.55);
-  for (const auto& x : scene->simulation->positions()) {
+  for (const auto& x : built->simulation().positions()) {
     EXPECT_GE(x.x(), 3.22 - 1.228 - 0.055);  // against the far end wall
     EXPECT_LE(x.z(), 0.55);
-    EXPECT_FALSE(scene->obstacle.contains(x));
+    EXPECT_FALSE(scene.obstacleBox().contains(x));
   }
-  EXPECT_NEAR(scene->obstacle.lower.x(), 0.6635, 1e-4);
-  EXPECT_NEAR(scene->obstacle.upper.y(), 0.698, 1e-4);
-  ASSERT_EQ(scene->probes.size(), 12u);
-  EXPECT_EQ(scene->probes[4].name, "P1");
-  EXPECT_NEAR(scene->probes[4].position.x(), scene->obstacle.upper.x(), 1e-4);  // on the front face
-  EXPECT_EQ(scene->simulation->boundary().objectCount(), 2u);                  // walls + obstacle
+  EXPECT_NEAR(scene.obstacleBox().lower.x(), 0.6635, 1e-4);
+  EXPECT_NEAR(scene.obstacleBox().upper.y(), 0.698, 1e-4);
+  ASSERT_EQ(scene.probePoints().size(), 12u);
+  EXPECT_EQ(scene.probePoints()[4].name, "P1");
+  EXPECT_NEAR(scene.probePoints()[4].position.x(), scene.obstacleBox().upper.x(), 1e-4);  // on the front face
+  EXPECT_EQ(built->simulation().boundary().objectCount(), 2u);                          // walls + obstacle
 }
 
 TEST(DamBreakOnObstacle, WetBedCoversTheRestOfTheFloorButNotTheObstacle) {
-  DamBreakOnObstacleDef dry, wet;
-  dry.particleSpacing = wet.particleSpacing = Real(0.05);
-  wet.wetBed = Real(0.05);
-  const auto dryScene = buildDamBreakOnObstacle(dry);
-  const auto wetScene = buildDamBreakOnObstacle(wet);
-  EXPECT_GT(wetScene->simulation->fluidCount(), dryScene->simulation->fluidCount());
-  for (const auto& x : wetScene->simulation->positions()) EXPECT_FALSE(wetScene->obstacle.contains(x));
+  RunSettings run = defaultRun<DamBreakOnObstacleScene>();
+  run.particleSpacing = 0.05;
+  DamBreakOnObstacleScene wet;
+  wet.wetBed = 0.05;
+  const auto dryScene = buildScene(DamBreakOnObstacleScene{}, run);
+  const auto wetScene = buildScene(wet, run);
+  EXPECT_GT(wetScene->simulation().fluidCount(), dryScene->simulation().fluidCount());
+  for (const auto& x : wetScene->simulation().positions()) EXPECT_FALSE(wetScene->scene.obstacleBox().contains(x));
 }
 
 TEST(DamBreakOnObstacle, RejectsImpossibleGeometry) {
-  DamBreakOnObstacleDef def;
-  def.column = Vec3(4, 1, 0.5);  // longer than the tank
-  EXPECT_THROW(buildDamBreakOnObstacle(def), std::invalid_argument);
-  def = DamBreakOnObstacleDef{};
-  def.obstacleCentre = Vec3(3.2, 0.5, 0);  // sticks out of the end wall
-  EXPECT_THROW(buildDamBreakOnObstacle(def), std::invalid_argument);
-  def = DamBreakOnObstacleDef{};
-  def.particleSpacing = Real(0.5);
-  EXPECT_THROW(buildDamBreakOnObstacle(def), std::invalid_argument);
+  const RunSettings run = defaultRun<DamBreakOnObstacleScene>();
+  DamBreakOnObstacleScene scene;
+  scene.column = Vec3d(4, 1, 0.5);  // longer than the tank
+  EXPECT_THROW(buildScene(scene, run), std::invalid_argument);
+  scene = DamBreakOnObstacleScene{};
+  scene.obstacleCentre = Vec2d(3.2, 0.5);  // sticks out of the end wall
+  EXPECT_THROW(buildScene(scene, run), std::invalid_argument);
+  RunSettings coarse = run;
+  coarse.particleSpacing = 0.5;
+  EXPECT_THROW(buildScene(DamBreakOnObstacleScene{}, coarse), std::invalid_argument);
 }
 
 TEST(DamBreakOnObstacle, ReadsAProbeFileAndRejectsABadOne) {
@@ -75,11 +79,10 @@ TEST(DamBreakOnObstacle, ReadsAProbeFileAndRejectsABadOne) {
 TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
   // A coarse flood (dx = 0.55/10) for 0.6 s: the front passes H3 (x = 1.488)
   // and reaches P1 on the box face, and no particle leaks through a wall.
-  DamBreakOnObstacleDef def;
-  def.particleSpacing = Real(0.055);
-  def.threads = 2;
-  auto scene = buildDamBreakOnObstacle(def);
-  Simulation& sim = *scene->simulation;
+  RunSettings run = defaultRun<DamBreakOnObstacleScene>(2);
+  run.particleSpacing = 0.055;
+  auto flood = buildScene(DamBreakOnObstacleScene{}, run);
+  Simulation& sim = flood->simulation();
   double h3 = 0, p1 = 0;
   while (sim.time() < 0.6) {
     const auto failure = sim.step();
@@ -87,7 +90,7 @@ TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
     if (sim.stepCount() % 20 == 0) {
       const FluidSampler sampler(sim);
       h3 = std::max(h3, sampler.waterHeight(Real(1.488), Real(0.5), 0, Real(1)));
-      p1 = std::max(p1, sampler.pressure(scene->probes[4].position).value_or(0.0));
+      p1 = std::max(p1, sampler.pressure(flood->scene.probePoints()[4].position).value_or(0.0));
     }
   }
   EXPECT_GT(h3, 0.05);
@@ -95,7 +98,7 @@ TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
   // Leaking means passing the walls' particle layer, dx/2 behind the wall
   // surface; the repulsion lets a splash touch the surface itself (measured
   // 0.09 dx past the side wall at y = 1 m, depending on round-off in c0).
-  const Vec3 layer = Vec3::Constant(Real(0.5) * def.particleSpacing);
+  const Vec3 layer = Vec3::Constant(Real(0.5) * sim.parameters().particleSpacing);
   const Aabb walls{Vec3::Zero() - layer, Vec3(3.22, 1, 10) + layer};
   for (const auto& x : sim.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }

@@ -6,14 +6,14 @@
 #include <cmath>
 
 #include "DamBreak.hpp"
-#include "SceneRunner.hpp"
+#include "SceneUnderTest.hpp"
 #include "sph/FluidDiagnostics.hpp"
 
 namespace sph::scenes {
 namespace {
 
 struct DamBreakRun {
-  DamBreak scene;
+  std::unique_ptr<SceneUnderTest<DamBreakScene>> dam;
   std::vector<std::vector<double>> front;  ///< (t, x) every 1 ms
   double maxDensityError = 0;              ///< over particles and steps
 };
@@ -21,17 +21,17 @@ struct DamBreakRun {
 /// The 2.25 in column (n^2 = 2) at dx = a/15, WCSPH with Tait, run to
 /// T = t sqrt(2g/a) = 3.5.
 DamBreakRun runDamBreak(double targetDensityError) {
-  DamBreakDef def;
-  def.particleSpacing = def.columnWidth / 15;
-  def.threads = 2;
-  def.targetDensityError = Real(targetDensityError);
-  DamBreakRun run{buildDamBreak(def), {}, 0};
-  const double endTime = 3.5 / std::sqrt(2 * 9.81 / run.scene.columnWidth);
-  Simulation& sim = run.scene.simulation;
+  RunSettings settings = defaultRun<DamBreakScene>(2);
+  settings.particleSpacing = double(Real(DamBreakScene{}.columnWidth) / 15);
+  settings.targetDensityError = targetDensityError;
+  DamBreakRun run{buildScene(DamBreakScene{}, settings), {}, 0};
+  const double endTime = 3.5 / std::sqrt(2 * 9.81 / run.dam->scene.realizedColumnWidth());
+  Simulation& sim = run.dam->simulation();
+  const Real dx = sim.parameters().particleSpacing;
   double nextSample = 0;
   while (sim.time() < endTime) {
     if (sim.time() >= nextSample) {
-      run.front.push_back({sim.time(), *FluidSampler(sim).frontPosition(4 * def.particleSpacing)});
+      run.front.push_back({sim.time(), *FluidSampler(sim).frontPosition(4 * dx)});
       nextSample += 1e-3;
     }
     const auto failure = sim.step();
@@ -44,21 +44,22 @@ DamBreakRun runDamBreak(double targetDensityError) {
 TEST(DamBreak, FrontFollowsMartinMoyce1952) {
   // Given the dam break with the automatic parameters (target density error 1 %)
   const DamBreakRun run = runDamBreak(0.01);
-  const DamBreak& scene = run.scene;
-  const auto reference = martinMoyceReference(scene.columnWidth, scene.columnHeight);
+  const DamBreakScene& scene = run.dam->scene;
+  const Real a = scene.realizedColumnWidth();
+  const auto reference = martinMoyceReference(a, scene.realizedColumnHeight());
   ASSERT_TRUE(reference.has_value());
   // Then the front starts at the column's width
-  EXPECT_NEAR(run.front.front()[1] / scene.columnWidth, 1.0, 0.02);
+  EXPECT_NEAR(run.front.front()[1] / a, 1.0, 0.02);
   // and stays within 0.3 a (RMS over the experiment's points up to T = 3.4,
   // no time shift) of the measured surge; SPH leads the experiment, whose
   // gate took time to open, by 0.1 - 0.3 a (measured 0.176 at dx = a/15 and
   // 0.174 at a/20 with the floor's law of the wall; 0.184 and 0.200 free-slip)
-  const auto error = frontError(run.front, *reference, scene.columnWidth);
+  const auto error = frontError(run.front, *reference, a);
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->points, 5u);
   EXPECT_LT(error->rms, 0.3);
   // and no particle leaked out of the tank
-  for (const auto& x : scene.simulation.positions()) ASSERT_TRUE(scene.tankInner.contains(x)) << x.transpose();
+  for (const auto& x : run.dam->simulation().positions()) ASSERT_TRUE(scene.tankInner().contains(x)) << x.transpose();
 }
 
 // c0 = U / sqrt(delta) with U = sqrt(2 g H) bounds the compression (U / c0)^2

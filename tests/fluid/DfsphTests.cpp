@@ -8,7 +8,7 @@
 
 #include "DamBreak.hpp"
 #include "HydrostaticTank.hpp"
-#include "SceneRunner.hpp"
+#include "SceneUnderTest.hpp"
 #include "sph/FluidDiagnostics.hpp"
 
 namespace sph::scenes {
@@ -16,46 +16,46 @@ namespace {
 
 TEST(StillWaterDfsph, HoldsTheHydrostaticPressureAtTheSolverTolerance) {
   // Given the 0.4 m deep still-water tank at dx = 0.02 m (8,000 particles), DFSPH
-  HydrostaticTankDef def = defaultHydrostaticTankDef();
-  def.threads = 2;
-  def.solver = "dfsph";
-  HydrostaticTank tank = buildHydrostaticTank(def);
-  const double tolerance = tank.simulation.parameters().incompressible.densityTolerance;
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.solver = "dfsph";
+  auto tank = buildScene(HydrostaticTankScene{}, run);
+  const double tolerance = tank->simulation().parameters().incompressible.densityTolerance;
   // When it runs for 3 s, averaged over the last 1.5 s (each step's floor load
   // swings by +-30 %: the two solves share gravity's impulse unevenly)
-  const HydrostaticRun run = runHydrostaticTank(tank, 3.0, 0.01, 1.5);
-  ASSERT_FALSE(run.failure.has_value()) << run.failure->message;
-  const double expected = run.expectedBottomPressure;
+  const HydrostaticRun result = runHydrostaticTank(tank->scene, *tank->instance, 3.0, 1.5);
+  ASSERT_FALSE(result.failure.has_value()) << result.failure->message;
+  const double expected = result.expectedBottomPressure;
   // Then the mean floor load and the fluid's own pressure at the floor are
   // within 1 % of rho0 g H
-  EXPECT_NEAR(run.mean.floorPressure, expected, 0.01 * expected);
-  EXPECT_NEAR(run.mean.fluidPressureAtFloor, expected, 0.01 * expected);
+  EXPECT_NEAR(result.mean.floorPressure, expected, 0.01 * expected);
+  EXPECT_NEAR(result.mean.fluidPressureAtFloor, expected, 0.01 * expected);
   // and the average density error is below the solver's tolerance
-  EXPECT_LT(run.mean.densityError.mean, tolerance);
-  EXPECT_GT(run.mean.densityError.mean, 0) << "no compression at all: the fluid carries no weight";
+  EXPECT_LT(result.mean.densityError.mean, tolerance);
+  EXPECT_GT(result.mean.densityError.mean, 0) << "no compression at all: the fluid carries no weight";
   // and no particle went through the walls' particle layer, dx/2 behind the
   // wall surface (DFSPH has no repulsion in the bulk: measured 1e-3 m = 0.05 dx
   // below the floor)
-  const Vec3 layer = Vec3::Constant(Real(0.5) * def.particleSpacing);
-  const Aabb walls{tank.tankInner.lower - layer, tank.tankInner.upper + layer};
-  for (const auto& x : tank.simulation.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
+  const Vec3 layer = Vec3::Constant(Real(0.5) * tank->simulation().parameters().particleSpacing);
+  const Aabb walls{tank->scene.tankInner().lower - layer, tank->scene.tankInner().upper + layer};
+  for (const auto& x : tank->simulation().positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 
 TEST(DamBreakDfsph, RunsWithFiveTimesTheWcsphTimeStepNearlyIncompressibleAndFollowsTheSurge) {
   // Given the dam-break column at dx = a/15, with DFSPH
-  DamBreakDef def;
-  def.particleSpacing = def.columnWidth / 15;
-  def.threads = 2;
-  def.solver = "dfsph";
-  DamBreak scene = buildDamBreak(def);
-  const double endTime = 3.5 / std::sqrt(2 * 9.81 / scene.columnWidth);
-  Simulation& sim = scene.simulation;
+  RunSettings run = defaultRun<DamBreakScene>(2);
+  run.particleSpacing = double(Real(DamBreakScene{}.columnWidth) / 15);
+  run.solver = "dfsph";
+  auto dam = buildScene(DamBreakScene{}, run);
+  const DamBreakScene& scene = dam->scene;
+  const double endTime = 3.5 / std::sqrt(2 * 9.81 / scene.realizedColumnWidth());
+  Simulation& sim = dam->simulation();
+  const Real dx = sim.parameters().particleSpacing;
   double meanErrorSum = 0;
   int samples = 0;
   std::vector<std::vector<double>> front;  // (t, x) every 1 ms
   while (sim.time() < endTime) {
     if (front.empty() || sim.time() >= front.back()[0] + 1e-3)
-      front.push_back({sim.time(), *FluidSampler(sim).frontPosition(4 * def.particleSpacing)});
+      front.push_back({sim.time(), *FluidSampler(sim).frontPosition(4 * dx)});
     const auto failure = sim.step();
     ASSERT_FALSE(failure.has_value()) << failure->message;
     meanErrorSum += densityError(sim).mean;
@@ -73,17 +73,17 @@ TEST(DamBreakDfsph, RunsWithFiveTimesTheWcsphTimeStepNearlyIncompressibleAndFoll
   // and its surge front stays within the WCSPH test's 0.3 a of Martin & Moyce
   // (RMS up to T = 3.4, no time shift): measured 0.224 at a/15 and 0.230 at
   // a/20 with the floor's law of the wall, 0.306 and 0.316 on a free-slip floor
-  const auto reference = martinMoyceReference(scene.columnWidth, scene.columnHeight);
+  const auto reference = martinMoyceReference(scene.realizedColumnWidth(), scene.realizedColumnHeight());
   ASSERT_TRUE(reference.has_value());
-  const auto error = frontError(front, *reference, scene.columnWidth);
+  const auto error = frontError(front, *reference, scene.realizedColumnWidth());
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->points, 5u);
   EXPECT_LT(error->rms, 0.3);
   // and nothing leaked through the walls' particle layer, dx/2 behind the
   // walls (without WCSPH's repulsion, fluid may touch the wall surface itself:
   // measured 3e-5 m below the floor)
-  const Vec3 layer = Vec3::Constant(Real(0.5) * def.particleSpacing);
-  const Aabb walls{scene.tankInner.lower - layer, scene.tankInner.upper + layer};
+  const Vec3 layer = Vec3::Constant(Real(0.5) * dx);
+  const Aabb walls{scene.tankInner().lower - layer, scene.tankInner().upper + layer};
   for (const auto& x : sim.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 

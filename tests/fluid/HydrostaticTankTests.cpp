@@ -8,22 +8,24 @@
 #include <cmath>
 
 #include "HydrostaticTank.hpp"
+#include "SceneUnderTest.hpp"
 
 namespace sph::scenes {
 namespace {
 
 struct StillWater {
-  HydrostaticTank tank;
+  std::unique_ptr<SceneUnderTest<HydrostaticTankScene>> tank;
   HydrostaticRun run;
   std::size_t initialCount;
   double initialMass;
+  const Simulation& simulation() const { return tank->simulation(); }
 };
 
-StillWater settle(const HydrostaticTankDef& def, double endTime) {
-  HydrostaticTank tank = buildHydrostaticTank(def);
-  const std::size_t count = tank.simulation.fluidCount();
-  const double mass = totalMass(tank.simulation);
-  HydrostaticRun run = runHydrostaticTank(tank, endTime, 0.01, 0.2);
+StillWater settle(HydrostaticTankScene scene, const RunSettings& settings, double endTime) {
+  auto tank = buildScene(std::move(scene), settings);
+  const std::size_t count = tank->simulation().fluidCount();
+  const double mass = totalMass(tank->simulation());
+  HydrostaticRun run = runHydrostaticTank(tank->scene, *tank->instance, endTime, 0.2);
   return StillWater{std::move(tank), std::move(run), count, mass};
 }
 
@@ -40,10 +42,10 @@ double meanKineticEnergy(const HydrostaticRun& run, double from, double to) {
 }
 
 void expectConservedAndContained(const StillWater& w) {
-  EXPECT_EQ(w.tank.simulation.fluidCount(), w.initialCount);
-  EXPECT_DOUBLE_EQ(totalMass(w.tank.simulation), w.initialMass);
-  for (const auto& x : w.tank.simulation.positions()) {
-    ASSERT_TRUE(w.tank.tankInner.contains(x)) << "particle outside the tank at " << x.transpose();
+  EXPECT_EQ(w.simulation().fluidCount(), w.initialCount);
+  EXPECT_DOUBLE_EQ(totalMass(w.simulation()), w.initialMass);
+  for (const auto& x : w.simulation().positions()) {
+    ASSERT_TRUE(w.tank->scene.tankInner().contains(x)) << "particle outside the tank at " << x.transpose();
   }
 }
 
@@ -57,21 +59,20 @@ void expectKineticEnergyDecays(const HydrostaticRun& run, double endTime) {
 
 TEST(StillWaterTait, HoldsTheHydrostaticPressureAndSettles) {
   // Given a 0.4 m deep tank, 0.4 m wide, dx = 0.02 m (8,000 particles), WCSPH with Tait
-  HydrostaticTankDef def = defaultHydrostaticTankDef();
-  def.threads = 2;
   const double endTime = 1.2;
   // When it settles for 1.2 s
-  const StillWater w = settle(def, endTime);
+  const StillWater w = settle(HydrostaticTankScene{}, defaultRun<HydrostaticTankScene>(2), endTime);
+  const double depth = w.tank->scene.waterDepth();
   ASSERT_FALSE(w.run.failure.has_value()) << w.run.failure->message;
   const double expected = w.run.expectedBottomPressure;  // rho0 g H
   const HydrostaticSample& mean = w.run.mean;            // over the last 0.2 s
   // Then the floor carries rho0 g H, and so does the fluid's own pressure field
   EXPECT_NEAR(mean.floorPressure, expected, 0.02 * expected);
   EXPECT_NEAR(mean.fluidPressureAtFloor, expected, 0.02 * expected);
-  EXPECT_NEAR(mean.pressureGradient, -expected / w.tank.waterDepth, 0.03 * expected / w.tank.waterDepth);
+  EXPECT_NEAR(mean.pressureGradient, -expected / depth, 0.03 * expected / depth);
   // and the compression stays below 1.5 g H / c0^2
-  const double c0 = w.tank.soundSpeed;
-  const double bound = 1.5 * 9.81 * w.tank.waterDepth / (c0 * c0);
+  const double c0 = w.tank->instance->parameterChoice().soundSpeed;
+  const double bound = 1.5 * 9.81 * depth / (c0 * c0);
   EXPECT_LT(w.run.samples.back().densityError.max, bound);
   EXPECT_GT(w.run.samples.back().densityError.max, 0.3 * bound) << "no compression at all is not hydrostatic";
   expectConservedAndContained(w);
@@ -80,54 +81,50 @@ TEST(StillWaterTait, HoldsTheHydrostaticPressureAndSettles) {
 
 TEST(StillWaterClassic, StaysInTheTankAndSettles) {
   // Given the same tank, narrower, with the paper's classic EOS p = k (rho - rho0)
-  HydrostaticTankDef def = defaultHydrostaticTankDef();
-  def.eos = EosChoice::Linear;
-  def.tankWidth = Real(0.2);
-  def.threads = 2;
+  HydrostaticTankScene narrow;
+  narrow.width = 0.2;
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.eos = "linear";
   const double endTime = 1.2;
-  const StillWater w = settle(def, endTime);
+  const StillWater w = settle(narrow, run, endTime);
+  const double depth = w.tank->scene.waterDepth();
   ASSERT_FALSE(w.run.failure.has_value()) << w.run.failure->message;
   expectConservedAndContained(w);
   expectKineticEnergyDecays(w.run, endTime);
   // and it ends nearly at rest: every particle far below the flow speed scale
-  const double vScale = std::sqrt(2 * 9.81 * w.tank.waterDepth);
-  for (const auto& v : w.tank.simulation.velocities()) ASSERT_LT(v.norm(), 0.05 * vScale);
+  const double vScale = std::sqrt(2 * 9.81 * depth);
+  for (const auto& v : w.simulation().velocities()) ASSERT_LT(v.norm(), 0.05 * vScale);
   // The linear law has no clamp, so its pressure is still hydrostatic at depth.
-  EXPECT_NEAR(w.run.mean.pressureGradient, -w.run.expectedBottomPressure / w.tank.waterDepth,
-              0.05 * w.run.expectedBottomPressure / w.tank.waterDepth);
+  EXPECT_NEAR(w.run.mean.pressureGradient, -w.run.expectedBottomPressure / depth,
+              0.05 * w.run.expectedBottomPressure / depth);
 }
 
 TEST(StillWaterMuller2003PressureForce, CarriesTwiceTheHydrostaticPressure) {
   // The paper's (p_i + p_j) / 2 form estimates grad p / 2 in the interior, so
   // equilibrium needs twice the pressure gradient: measured, not assumed.
-  HydrostaticTankDef def = defaultHydrostaticTankDef();
-  def.tankWidth = Real(0.2);
-  def.threads = 2;
-  HydrostaticTank tank = buildHydrostaticTank(def);
-  FluidParameters parameters = tank.simulation.parameters();
-  parameters.pressureForce = PressureForce::Muller2003;
-  const auto water = std::vector<Vec3>(tank.simulation.positions().begin(), tank.simulation.positions().end());
-  StaticBoundary walls;
-  walls.addObject(tank.simulation.boundary().positions());
-  tank.simulation = Simulation(parameters, water, std::move(walls), tank.simulation.guard(), Executor(2));
-  const HydrostaticRun run = runHydrostaticTank(tank, 0.8, 0.01, 0.2);
+  HydrostaticTankScene narrow;
+  narrow.width = 0.2;
+  RunSettings settings = defaultRun<HydrostaticTankScene>(2);
+  settings.pressureForce = "muller2003";
+  auto tank = buildScene(narrow, settings);
+  const HydrostaticRun run = runHydrostaticTank(tank->scene, *tank->instance, 0.8, 0.2);
   ASSERT_FALSE(run.failure.has_value()) << run.failure->message;
-  const double hydrostaticGradient = -run.expectedBottomPressure / tank.waterDepth;
+  const double hydrostaticGradient = -run.expectedBottomPressure / tank->scene.waterDepth();
   EXPECT_NEAR(run.mean.pressureGradient / hydrostaticGradient, 2.0, 0.1);
   // while the floor still carries just the weight: the force is momentum-conserving
   EXPECT_NEAR(run.mean.floorPressure, run.expectedBottomPressure, 0.05 * run.expectedBottomPressure);
 }
 
 TEST(StillWater, ResultsDoNotDependOnTheThreadCount) {
-  HydrostaticTankDef def = defaultHydrostaticTankDef();
-  def.tankWidth = Real(0.2);
-  def.waterDepth = Real(0.2);
+  HydrostaticTankScene small;
+  small.width = 0.2;
+  small.depth = 0.2;
   auto runSteps = [&](int threads) {
-    def.threads = threads;
-    HydrostaticTank tank = buildHydrostaticTank(def);
-    for (int s = 0; s < 120; ++s) EXPECT_FALSE(tank.simulation.step().has_value());
-    std::vector<Vec3> byId(tank.simulation.fluidCount());  // undo the z-order sorts
-    for (std::size_t k = 0; k < byId.size(); ++k) byId[tank.simulation.fluid().ids()[k]] = tank.simulation.positions()[k];
+    auto tank = buildScene(small, defaultRun<HydrostaticTankScene>(threads));
+    Simulation& sim = tank->simulation();
+    for (int s = 0; s < 120; ++s) EXPECT_FALSE(sim.step().has_value());
+    std::vector<Vec3> byId(sim.fluidCount());  // undo the z-order sorts
+    for (std::size_t k = 0; k < byId.size(); ++k) byId[sim.fluid().ids()[k]] = sim.positions()[k];
     return byId;
   };
   const auto one = runSteps(1);
@@ -135,8 +132,8 @@ TEST(StillWater, ResultsDoNotDependOnTheThreadCount) {
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << "particle " << i;
   // and the particles moved at all (gravity compresses the column)
-  const HydrostaticTank initial = buildHydrostaticTank(def);
-  const auto x0 = initial.simulation.positions();
+  const auto initial = buildScene(small, defaultRun<HydrostaticTankScene>());
+  const auto x0 = initial->simulation().positions();
   EXPECT_NE(one, std::vector<Vec3>(x0.begin(), x0.end()));
 }
 

@@ -26,6 +26,7 @@
 #include "DamBreakOnObstacle.hpp"
 #include "FloatingBox.hpp"
 #include "HydrostaticTank.hpp"
+#include "SceneUnderTest.hpp"
 #include "sph/FluidDiagnostics.hpp"
 
 namespace sph::scenes {
@@ -203,24 +204,30 @@ void checkStopped(const StressRecord& r) {
 
 constexpr double kColumn = 0.05715;
 
-struct DamBreakRun {
-  DamBreak scene;
+/// A scene built for a stress run, with the view runStress() reads.
+template <class S>
+struct StressRun {
+  std::unique_ptr<SceneUnderTest<S>> built;
   StressScene stress;
+  const ParameterChoice& choice() const { return built->instance->parameterChoice(); }
 };
 
-std::unique_ptr<DamBreakRun> makeDamBreak(DamBreakDef def) {
-  def.threads = 1;
-  auto run = std::unique_ptr<DamBreakRun>(new DamBreakRun{buildDamBreak(def), {}});
-  run->stress.simulation = &run->scene.simulation;
-  run->stress.tank = run->scene.tankInner;
-  run->stress.step = [s = &run->scene.simulation] { return s->step(); };
-  return run;
+template <class S>
+StressRun<S> makeStress(S scene, RunSettings run) {
+  run.threads = 1;
+  StressRun<S> r{buildScene(std::move(scene), run), {}};
+  SceneInstance& instance = *r.built->instance;
+  r.stress.simulation = &instance.simulation();
+  r.stress.world = instance.world();
+  r.stress.tank = instance.tank();
+  r.stress.step = [&instance] { return instance.step(); };
+  return r;
 }
 
-DamBreakDef damBreakAt(double dxOverA) {
-  DamBreakDef def;
-  def.particleSpacing = Real(kColumn * dxOverA);
-  return def;
+RunSettings damBreakAt(double dxOverA) {
+  RunSettings run = defaultRun<DamBreakScene>();
+  run.particleSpacing = double(Real(kColumn * dxOverA));
+  return run;
 }
 
 /// The dam break's end time: T = t sqrt(2 g / a) = 3.4, the last reference point.
@@ -237,12 +244,12 @@ StressLimits damBreakLimits(double target = 0.01) {
 TEST(StressTimeStep, WcsphAtTheLargestAcceptedCflHolds) {
   // Given the dam break at dx = a/10 with --cfl 1.0 (2.5x the stable 0.4,
   // accepted with a warning)
-  DamBreakDef def = damBreakAt(pick(0.1, 0.05));
-  def.overrides.cfl = 1;
-  auto run = makeDamBreak(def);
-  ASSERT_FALSE(run->scene.parameterChoice.warnings.empty()) << "CFL 1.0 must be warned about";
+  RunSettings settings = damBreakAt(pick(0.1, 0.05));
+  settings.cfl = 1;
+  auto run = makeStress(DamBreakScene{}, settings);
+  ASSERT_FALSE(run.choice().warnings.empty()) << "CFL 1.0 must be warned about";
   // When it runs to T = 3.4
-  const StressRecord r = runStress(run->stress, damBreakEnd());
+  const StressRecord r = runStress(run.stress, damBreakEnd());
   report("wcsph_cfl_1", r);
   // Then it holds and stays physical (the force and viscous limits of the
   // time step still apply)
@@ -250,12 +257,12 @@ TEST(StressTimeStep, WcsphAtTheLargestAcceptedCflHolds) {
 }
 
 TEST(StressTimeStep, DfsphAtTheLargestAcceptedCflHolds) {
-  DamBreakDef def = damBreakAt(pick(0.1, 0.05));
-  def.solver = "dfsph";
-  def.overrides.cfl = 1;
-  auto run = makeDamBreak(def);
-  ASSERT_FALSE(run->scene.parameterChoice.warnings.empty()) << "CFL 1.0 must be warned about";
-  const StressRecord r = runStress(run->stress, damBreakEnd());
+  RunSettings settings = damBreakAt(pick(0.1, 0.05));
+  settings.solver = "dfsph";
+  settings.cfl = 1;
+  auto run = makeStress(DamBreakScene{}, settings);
+  ASSERT_FALSE(run.choice().warnings.empty()) << "CFL 1.0 must be warned about";
+  const StressRecord r = runStress(run.stress, damBreakEnd());
   report("dfsph_cfl_1", r);
   checkStress(r, damBreakLimits(), damBreakEnd());
 }
@@ -263,10 +270,10 @@ TEST(StressTimeStep, DfsphAtTheLargestAcceptedCflHolds) {
 TEST(StressSoundSpeed, LowestAcceptedSoundSpeedHoldsWithinItsDensityBound) {
   // Given the dam break with --target-density-error 0.2 (the largest
   // accepted): c0 = U / sqrt(0.2) = 2.2 U
-  DamBreakDef def = damBreakAt(pick(0.1, 0.05));
-  def.targetDensityError = Real(0.2);
-  auto run = makeDamBreak(def);
-  const StressRecord r = runStress(run->stress, damBreakEnd());
+  RunSettings settings = damBreakAt(pick(0.1, 0.05));
+  settings.targetDensityError = 0.2;
+  auto run = makeStress(DamBreakScene{}, settings);
+  const StressRecord r = runStress(run.stress, damBreakEnd());
   report("target_density_error_0.2", r);
   // Then it holds, its mean density error within 3x its target (capped by
   // the guard's 0.5 for the max)
@@ -278,11 +285,11 @@ TEST(StressViscosity, NoViscosityIsStoppedByTheEnergyGuard) {
   // creates energy (measured at dx = a/10 before the energy guard: +140 % by
   // t = 0.138 s, when a particle went through the side wall and left the
   // domain; alpha 0.02 and 0.05 held to the end with +77 % and +26 %)
-  DamBreakDef def = damBreakAt(pick(0.1, 0.05));
-  def.artificialViscosity = 0;
-  auto run = makeDamBreak(def);
-  ASSERT_EQ(run->scene.simulation.parameters().viscosity, 0);
-  const StressRecord r = runStress(run->stress, damBreakEnd(), 5);
+  RunSettings settings = damBreakAt(pick(0.1, 0.05));
+  settings.alpha = 0;
+  auto run = makeStress(DamBreakScene{}, settings);
+  ASSERT_EQ(run.stress.simulation->parameters().viscosity, 0);
+  const StressRecord r = runStress(run.stress, damBreakEnd(), 5);
   report("alpha_0", r);
   // Then the guard stops it with its one-line energy diagnosis (exit code 3
   // in the executable) while every particle is still inside the tank
@@ -293,26 +300,26 @@ TEST(StressViscosity, NoViscosityIsStoppedByTheEnergyGuard) {
 }
 
 TEST(StressViscosity, LargeViscosityHolds) {
-  DamBreakDef def = damBreakAt(pick(0.1, 0.05));
-  def.artificialViscosity = 2;
-  auto run = makeDamBreak(def);
-  const StressRecord r = runStress(run->stress, damBreakEnd());
+  RunSettings settings = damBreakAt(pick(0.1, 0.05));
+  settings.alpha = 2;
+  auto run = makeStress(DamBreakScene{}, settings);
+  const StressRecord r = runStress(run.stress, damBreakEnd());
   report("alpha_2", r);
   checkStress(r, damBreakLimits(), damBreakEnd());
 }
 
 TEST(StressResolution, VeryCoarseDamBreakHolds) {
   // Given the column only 4 particles wide and 8 high
-  auto run = makeDamBreak(damBreakAt(0.25));
-  const StressRecord r = runStress(run->stress, damBreakEnd());
+  auto run = makeStress(DamBreakScene{}, damBreakAt(0.25));
+  const StressRecord r = runStress(run.stress, damBreakEnd());
   report("dam_break_dx_a_4", r);
   checkStress(r, damBreakLimits(), damBreakEnd());
 }
 
 TEST(StressResolution, FineDamBreakHolds) {
   // Given the column 16 particles wide (the scene's default is 20)
-  auto run = makeDamBreak(damBreakAt(pick(1.0 / 16, 1.0 / 24)));
-  const StressRecord r = runStress(run->stress, damBreakEnd(), 50);
+  auto run = makeStress(DamBreakScene{}, damBreakAt(pick(1.0 / 16, 1.0 / 24)));
+  const StressRecord r = runStress(run.stress, damBreakEnd(), 50);
   report("dam_break_dx_a_16", r);
   checkStress(r, damBreakLimits(), damBreakEnd());
 }
@@ -321,18 +328,12 @@ TEST(StressResolution, FineDamBreakHolds) {
 
 TEST(StressStillWater, TwentySecondsStayStill) {
   // Given still water 0.4 m deep at dx = 0.05 m
-  HydrostaticTankDef def;
-  def.particleSpacing = Real(pick(0.05, 0.04));
-  def.waterDepth = Real(0.4);
-  def.threads = 1;
-  HydrostaticTank tank = buildHydrostaticTank(def);
-  StressScene scene;
-  scene.simulation = &tank.simulation;
-  scene.tank = tank.tankInner;
-  scene.step = [&] { return tank.simulation.step(); };
+  RunSettings settings = defaultRun<HydrostaticTankScene>();
+  settings.particleSpacing = pick(0.05, 0.04);
+  auto tank = makeStress(HydrostaticTankScene{}, settings);
   // When it runs for 20 s (60 s long)
   const double end = pick(20, 60);
-  const StressRecord r = runStress(scene, end, 100);
+  const StressRecord r = runStress(tank.stress, end, 100);
   report("still_water_20s", r);
   StressLimits limits;
   limits.meanDensityError = 3 * 0.01;
@@ -357,34 +358,24 @@ TEST(StressStillWater, TwentySecondsStayStill) {
 
 // --- bodies -------------------------------------------------------------------
 
-struct FloatingRun {
-  std::unique_ptr<FloatingBox> scene;
-  StressScene stress;
-};
-
-FloatingRun makeFloating(FloatingBoxDef def) {
-  def.threads = 1;
-  FloatingRun run{buildFloatingBox(def), {}};
-  run.stress.simulation = &*run.scene->simulation;
-  run.stress.world = run.scene->world.get();
-  run.stress.tank = run.scene->tankInner;
-  run.stress.step = [c = run.scene->coupling.get()] { return c->step(); };
+RunSettings floatingAt(double dx) {
+  RunSettings run = defaultRun<FloatingBoxScene>();
+  run.particleSpacing = dx;
   return run;
 }
 
 TEST(StressBodies, DenseBoxDroppedFromOneMetreSinksAndStays) {
   // Given a 0.2 m cube of density 3000 whose bottom is 1 m above still water
   // 0.4 m deep, in a tank 1.6 m tall
-  FloatingBoxDef def;
-  def.particleSpacing = Real(pick(0.05, 0.04));
-  def.tank = Vec3(0.8, 0.8, 1.6);
-  def.waterDepth = Real(0.4);
-  def.boxSize = Vec3::Constant(Real(0.2));
-  def.boxDensity = 3000;
-  def.boxZ = Real(0.4 + 1.0 + 0.1);
-  auto run = makeFloating(def);
+  FloatingBoxScene box;
+  box.tank = Vec3d(0.8, 0.8, 1.6);
+  box.waterDepth = 0.4;
+  box.boxSize = Vec3d::Constant(0.2);
+  box.boxDensity = 3000;
+  box.boxZ = 0.4 + 1.0 + 0.1;
+  auto run = makeStress(box, floatingAt(pick(0.05, 0.04)));
   // (the speed of sound is chosen for its impact speed, 4.4 m/s)
-  EXPECT_NEAR(run.scene->parameterChoice.scales.speedValue(), std::sqrt(2 * kG * 1.0), 0.05);
+  EXPECT_NEAR(run.choice().scales.speedValue(), std::sqrt(2 * kG * 1.0), 0.05);
   const double end = pick(1.5, 3.0);
   const StressRecord r = runStress(run.stress, end);
   report("dense_box_drop_1m", r);
@@ -399,16 +390,15 @@ TEST(StressBodies, DenseBoxDroppedFromOneMetreSinksAndStays) {
 TEST(StressBodies, BoxThrownSidewaysAt10MetresPerSecond) {
   // Given a 0.2 x 0.2 x 0.1 m box of density 500 just above water 0.3 m
   // deep, thrown along x at 10 m/s in a tank 2 m long
-  FloatingBoxDef def;
-  def.particleSpacing = Real(pick(0.05, 0.04));
-  def.tank = Vec3(2.0, 0.6, 0.8);
-  def.waterDepth = Real(0.3);
-  def.boxSize = Vec3(0.2, 0.2, 0.1);
-  def.boxDensity = 500;
-  def.boxVelocity = Vec3(10, 0, 0);
-  def.boxPositions = {Vec3(0.2, 0.3, 0.4)};
-  auto run = makeFloating(def);
-  EXPECT_GE(run.scene->parameterChoice.scales.speedValue(), 10);
+  FloatingBoxScene box;
+  box.tank = Vec3d(2.0, 0.6, 0.8);
+  box.waterDepth = 0.3;
+  box.boxSize = Vec3d(0.2, 0.2, 0.1);
+  box.boxDensity = 500;
+  box.boxVelocity = Vec3d(10, 0, 0);
+  box.boxCentres = {Vec3d(0.2, 0.3, 0.4)};
+  auto run = makeStress(box, floatingAt(pick(0.05, 0.04)));
+  EXPECT_GE(run.choice().scales.speedValue(), 10);
   const double end = pick(1.0, 2.0);
   const StressRecord r = runStress(run.stress, end);
   report("box_thrown_10ms", r);
@@ -423,15 +413,14 @@ TEST(StressBodies, StackedBoxesCollideInTheWater) {
   // Given three 0.2 m cubes of densities 500 (floating box) stacked above
   // each other, dx apart, over still water 0.3 m deep: they fall onto each
   // other and into the water
-  FloatingBoxDef def;
-  def.particleSpacing = Real(pick(0.05, 0.04));
-  def.tank = Vec3(0.8, 0.8, 1.4);
-  def.waterDepth = Real(0.3);
-  def.boxSize = Vec3::Constant(Real(0.2));
-  def.boxDensity = 500;
-  const Real dx = def.particleSpacing;
-  def.boxPositions = {Vec3(0.4, 0.4, 0.45), Vec3(0.42, 0.4, Real(0.65) + 2 * dx), Vec3(0.38, 0.42, Real(0.85) + 4 * dx)};
-  auto run = makeFloating(def);
+  FloatingBoxScene boxes;
+  boxes.tank = Vec3d(0.8, 0.8, 1.4);
+  boxes.waterDepth = 0.3;
+  boxes.boxSize = Vec3d::Constant(0.2);
+  boxes.boxDensity = 500;
+  const double dx = pick(0.05, 0.04);
+  boxes.boxCentres = {Vec3d(0.4, 0.4, 0.45), Vec3d(0.42, 0.4, 0.65 + 2 * dx), Vec3d(0.38, 0.42, 0.85 + 4 * dx)};
+  auto run = makeStress(boxes, floatingAt(dx));
   const double end = pick(2.0, 4.0);
   const StressRecord r = runStress(run.stress, end);
   report("stacked_boxes", r);
@@ -440,19 +429,9 @@ TEST(StressBodies, StackedBoxesCollideInTheWater) {
   checkStress(r, limits, end);
 }
 
-struct ObstacleRun {
-  std::unique_ptr<DamBreakOnObstacle> scene;
-  StressScene stress;
-};
-
-ObstacleRun makeObstacle(DamBreakOnObstacleDef def) {
-  def.threads = 1;
-  ObstacleRun run{buildDamBreakOnObstacle(def), {}};
-  run.stress.simulation = &*run.scene->simulation;
-  run.stress.world = run.scene->world.get();
-  run.stress.tank = run.scene->tankInner;
-  if (!run.scene->world && run.scene->hasObstacle) run.stress.solids.push_back(run.scene->obstacle);
-  run.stress.step = [s = run.scene.get()] { return s->step(); };
+RunSettings floodAt(double dx) {
+  RunSettings run = defaultRun<DamBreakOnObstacleScene>();
+  run.particleSpacing = dx;
   return run;
 }
 
@@ -464,11 +443,10 @@ double floodBodyBound() { return 1.5 * (std::sqrt(2 * kG * 0.55) + std::sqrt(2 *
 TEST(StressBodies, VeryLightObstacleInADamBreak) {
   // Given SPHERIC Test 2 at dx = 0.055 m with the obstacle a Bullet body of
   // density 100 (ratio 0.1)
-  DamBreakOnObstacleDef def;
-  def.particleSpacing = Real(pick(0.055, 0.55 / 15));
-  def.dynamicObstacle = true;
-  def.obstacleDensity = 100;
-  auto run = makeObstacle(def);
+  DamBreakOnObstacleScene light;
+  light.obstacle = "dynamic";
+  light.obstacleDensity = 100;
+  auto run = makeStress(light, floodAt(pick(0.055, 0.55 / 15)));
   const double end = pick(1.0, 2.0);
   const StressRecord r = runStress(run.stress, end);
   report("light_obstacle_0.1", r);
@@ -480,12 +458,12 @@ TEST(StressBodies, VeryLightObstacleInADamBreak) {
 TEST(StressBodies, ThinPlateInADamBreak) {
   // Given the same flood against a plate one particle spacing thick (along
   // the flow), 0.403 m wide and 0.3 m tall, density 800
-  DamBreakOnObstacleDef def;
-  def.particleSpacing = Real(pick(0.055, 0.55 / 15));
-  def.dynamicObstacle = true;
-  def.obstacleDensity = 800;
-  def.obstacleSize = Vec3(def.particleSpacing, Real(0.403), Real(0.3));
-  auto run = makeObstacle(def);
+  const double dx = pick(0.055, 0.55 / 15);
+  DamBreakOnObstacleScene plate;
+  plate.obstacle = "dynamic";
+  plate.obstacleDensity = 800;
+  plate.obstacleSize = Vec3d(double(Real(dx)), 0.403, 0.3);
+  auto run = makeStress(plate, floodAt(dx));
   const double end = pick(1.0, 2.0);
   const StressRecord r = runStress(run.stress, end);
   report("thin_plate", r);

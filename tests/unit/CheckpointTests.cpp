@@ -10,16 +10,16 @@
 
 #include "Checkpoint.hpp"
 #include "DamBreak.hpp"
+#include "SceneUnderTest.hpp"
 
 namespace sph::scenes {
 namespace {
 
-DamBreakDef coarseDamBreak(const std::string& solver) {
-  DamBreakDef def;
-  def.particleSpacing = Real(0.006);
-  def.solver = solver;
-  def.threads = 1;
-  return def;
+auto coarseDamBreak(const std::string& solver) {
+  RunSettings run = defaultRun<DamBreakScene>();
+  run.particleSpacing = 0.006;
+  run.solver = solver;
+  return buildScene(DamBreakScene{}, run);
 }
 
 void expectSameFluid(const Simulation& a, const Simulation& b) {
@@ -38,32 +38,34 @@ class CheckpointRoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckpointRoundTrip, RestoredSimulationStepsOnBitForBit) {
   // Given a dam break 37 steps in (past a z-order reordering at step 25)
-  DamBreak original = buildDamBreak(coarseDamBreak(GetParam()));
-  for (int s = 0; s < 37; ++s) ASSERT_FALSE(original.simulation.step());
+  auto scene = coarseDamBreak(GetParam());
+  Simulation& original = scene->simulation();
+  for (int s = 0; s < 37; ++s) ASSERT_FALSE(original.step());
   // When its state goes through the checkpoint encoding into a fresh scene
   CheckpointWriter out;
-  putSimulationState(out, original.simulation.saveState());
-  DamBreak restored = buildDamBreak(coarseDamBreak(GetParam()));
+  putSimulationState(out, original.saveState());
+  auto fresh = coarseDamBreak(GetParam());
+  Simulation& restored = fresh->simulation();
   CheckpointReader in(out.bytes());
-  restored.simulation.restoreState(getSimulationState(in));
+  restored.restoreState(getSimulationState(in));
   EXPECT_TRUE(in.atEnd());
-  expectSameFluid(original.simulation, restored.simulation);
+  expectSameFluid(original, restored);
   // Then both step on identically (through the next reordering at step 50)
   for (int s = 0; s < 20; ++s) {
-    ASSERT_FALSE(original.simulation.step());
-    ASSERT_FALSE(restored.simulation.step());
+    ASSERT_FALSE(original.step());
+    ASSERT_FALSE(restored.step());
   }
-  expectSameFluid(original.simulation, restored.simulation);
+  expectSameFluid(original, restored);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, CheckpointRoundTrip, ::testing::Values(std::string("wcsph"), std::string("dfsph")),
                          [](const auto& info) { return info.param == "dfsph" ? "Dfsph" : "Wcsph"; });
 
 TEST(CheckpointRoundTrip, StateOfAnotherSceneIsRefused) {
-  DamBreak small = buildDamBreak(coarseDamBreak("wcsph"));
-  DamBreak dfsph = buildDamBreak(coarseDamBreak("dfsph"));
+  auto small = coarseDamBreak("wcsph");
+  auto dfsph = coarseDamBreak("dfsph");
   // DFSPH registers more fields than WCSPH.
-  EXPECT_THROW(small.simulation.restoreState(dfsph.simulation.saveState()), std::invalid_argument);
+  EXPECT_THROW(small->simulation().restoreState(dfsph->simulation().saveState()), std::invalid_argument);
 }
 
 TEST(CheckpointFile, ChecksHeaderHashSceneAndFlags) {

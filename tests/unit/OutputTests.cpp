@@ -13,8 +13,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "SceneRunner.hpp"
+#include "ReferenceData.hpp"
 #include "sph/BoxSampling.hpp"
+#include "sph/FluidSampler.hpp"
 #include "sph/output/AtomicFile.hpp"
 #include "sph/output/CsvTable.hpp"
 #include "sph/output/ParticleFrameWriter.hpp"

@@ -69,8 +69,10 @@ struct ParameterChoice {
 /// or not, stable CFL) steer the choice; throws std::invalid_argument for an
 /// unknown one. `base` supplies dx-independent settings (rest density,
 /// kernel, gravity); its dx, solver, eos, viscosity, time step, DFSPH
-/// tolerances and wall law are chosen.
+/// tolerances and wall law are chosen. `defaultAlpha` is the scene's artificial
+/// viscosity unless overrides.alpha.
 ParameterChoice chooseParameters(const FlowScales& scales, EosChoice eos, const std::string& solver,
-                                 const ParameterOverrides& overrides = {}, FluidParameters base = {});
+                                 const ParameterOverrides& overrides = {}, FluidParameters base = {},
+                                 Real defaultAlpha = Real(0.1));
 
 }  // namespace sph

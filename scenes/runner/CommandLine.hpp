@@ -1,8 +1,10 @@
 #pragma once
-/// Command-line handling shared by the scene executables.
+/// Exit codes and one-line messages of the scene executables.
 ///
-/// Exit codes: 0 success, 2 bad input (a one-line error naming the flag),
-/// 3 the simulation blew up (a one-line diagnosis), 1 anything else.
+///   0  success
+///   2  bad input: "<scene>: error: <message naming the flag>"
+///   3  the simulation blew up: "<scene>: blow-up at step N (t = T s): <check>: <message>"
+///   1  anything else
 
 #include <CLI/CLI.hpp>
 
@@ -25,18 +27,5 @@ int reportBadInput(const std::string& scene, const std::string& message);
 /// returns kExitBlowUp.
 int reportBlowUp(const std::string& scene, unsigned long long step, double time, const std::string& check,
                  const std::string& message);
-
-/// The flags that decide the physics and the output series, one
-/// "--flag value" per line, sorted, numbers normalized (shortest round trip), defaults
-/// spelled out where the option shows them ("(default)" otherwise). Run
-/// control is left out: --help, --threads, --end-time, --max-steps, --out,
-/// --no-output, --write-boundary, --checkpoint-every, --resume. A checkpoint
-/// stores it; resuming with another record is refused.
-std::string parameterRecord(const CLI::App& app);
-
-/// A validator accepting numbers in (0, inf).
-CLI::Validator positive();
-/// A validator accepting numbers in [0, inf).
-CLI::Validator nonNegative();
 
 }  // namespace sph::scenes

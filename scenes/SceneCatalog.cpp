@@ -1,0 +1,36 @@
+#include "SceneCatalog.hpp"
+
+#include "DamBreak.hpp"
+#include "DamBreakOnObstacle.hpp"
+#include "FloatingBox.hpp"
+#include "HydrostaticTank.hpp"
+
+namespace sph::scenes {
+
+namespace {
+
+template <class S>
+std::unique_ptr<Scene> make() {
+  return std::make_unique<S>();
+}
+
+// One line per scene: {"name", &make<Class>}. CMake builds an executable for
+// every line of this form.
+constexpr SceneEntry kScenes[] = {
+    {"hydrostatic-tank", &make<HydrostaticTankScene>},
+    {"dam-break", &make<DamBreakScene>},
+    {"dam-break-on-obstacle", &make<DamBreakOnObstacleScene>},
+    {"floating-box", &make<FloatingBoxScene>},
+};
+
+}  // namespace
+
+std::span<const SceneEntry> sceneCatalog() { return kScenes; }
+
+std::unique_ptr<Scene> makeScene(std::string_view name) {
+  for (const SceneEntry& entry : kScenes)
+    if (entry.name == name) return entry.make();
+  return nullptr;
+}
+
+}  // namespace sph::scenes

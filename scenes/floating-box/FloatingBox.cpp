@@ -1,0 +1,191 @@
+#include "FloatingBox.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "SceneInstance.hpp"
+#include "sph/BoxSampling.hpp"
+
+namespace sph::scenes {
+
+namespace {
+
+void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+Vec3 toVec3(const Vec3d& v) { return Vec3(Real(v.x()), Real(v.y()), Real(v.z())); }
+
+}  // namespace
+
+double tiltDegrees(const Eigen::Quaternion<Real>& orientation) {
+  const Vec3 up = orientation * Vec3::UnitZ();
+  return std::acos(std::clamp(double(up.z()), -1.0, 1.0)) * 180 / M_PI;
+}
+
+SceneInfo FloatingBoxScene::info() const {
+  return {"floating-box",
+          "boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet bodies act on each other "
+          "every step.",
+          "Archimedes' principle"};
+}
+
+void FloatingBoxScene::declare(SettingVisitor& v) {
+  v.vector(tank, {"--tank", "m", "tank inner size LX LY LZ"}, kPositive);
+  v.number(waterDepth, {"--water-depth", "m", "water depth"}, kPositive);
+  v.vector(boxSize, {"--box-size", "m", "box SX SY SZ"}, kPositive);
+  v.number(boxDensity, {"--box-density", "kg/m^3", "box density, (0, 20000]"}, kPositive);
+  v.number(boxZ, {"--box-z", "m", "height of the box centre above the floor at the start (default: on the surface)"},
+           kPositive);
+  v.vector(boxVelocity, {"--box-velocity", "m/s", "initial velocity of every box VX VY VZ, |v| <= 30 (the speed of sound is chosen for it)"},
+           kAnyNumber);
+  v.number(tiltDegrees, {"--tilt", "deg", "initial rotation about the x axis, [-90, 90]"}, closedRange(-90, 90));
+  v.integer(boxes, {"--boxes", "", "number of boxes, side by side along x, [1, 64]"}, 1, 64);
+  v.vectors(boxCentres, {"--box-center", "m", "a box's centre X Y Z at the start, replacing --boxes and --box-z"},
+            kAnyNumber);
+  v.flag(hold, {"--hold", "", "hold the boxes in place; they still report the fluid's force and torque"});
+}
+
+void FloatingBoxScene::adjustDefaults(RunSettings& run) const {
+  run.particleSpacing = double(Real(0.03));
+  run.endTime = 2.5;
+  run.fps = 25;
+}
+
+std::vector<Vec3> FloatingBoxScene::centresAt(Real dx) const {
+  const Vec3 tankSize = toVec3(tank), size = toVec3(boxSize);
+  std::vector<Vec3> centres;
+  if (boxCentres.empty()) {
+    const Real centreZ = boxZ ? Real(*boxZ) : m_depth + Real(0.5) * size.z() + Real(0.5) * dx;
+    require(centreZ > 0 && centreZ < tankSize.z(), "--box-z must lie inside the tank");
+    const Real gap = (tankSize.x() - Real(boxes) * size.x()) / Real(boxes + 1);
+    // Bullet keeps bodies dx apart (the contact margin): closer at the start,
+    // it would push them apart at once.
+    require(gap >= dx, "--boxes/--box-size: the boxes would start closer than dx (" + std::to_string(gap) +
+                           " m) to each other or to the walls; use fewer or narrower boxes, or a longer --tank");
+    for (int k = 0; k < boxes; ++k)
+      centres.push_back(Vec3(gap + (gap + size.x()) * Real(k) + Real(0.5) * size.x(), Real(0.5) * tankSize.y(), centreZ));
+    return centres;
+  }
+  require(boxCentres.size() <= 64, "--box-center: at most 64 boxes");
+  const Vec3 half = Real(0.5) * size;
+  for (const Vec3d& c : boxCentres) centres.push_back(toVec3(c));
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    require(((centres[k] - half).array() >= dx).all() && ((centres[k] + half).array() <= tankSize.array() - dx).all(),
+            "--box-center: box " + std::to_string(k) + " is not dx inside the tank");
+    for (std::size_t j = 0; j < k; ++j)
+      require(((centres[k] - centres[j]).cwiseAbs().array() >= size.array() + dx).any(),
+              "--box-center: boxes " + std::to_string(j) + " and " + std::to_string(k) + " are closer than dx");
+  }
+  return centres;
+}
+
+Real FloatingBoxScene::impactSpeed(const std::vector<Vec3>& centres) const {
+  // The speed of sound must bound the fastest flow: the water's fall over H,
+  // or a box entering it (thrown, or dropped from above the surface).
+  Real speed = 0;
+  for (const Vec3& c : centres) {
+    const Real drop = std::max(Real(0), c.z() - Real(0.5) * Real(boxSize.z()) - m_depth);
+    speed = std::max(speed, std::sqrt(toVec3(boxVelocity).squaredNorm() + Real(2 * 9.81) * drop));
+  }
+  return speed;
+}
+
+SceneLayout FloatingBoxScene::layout(const RunSettings& run) {
+  const Real dx = Real(run.particleSpacing);
+  const Vec3 tankSize = toVec3(tank), size = toVec3(boxSize);
+  require(waterDepth < tankSize.z(), "--water-depth must lie in (0, tank height)");
+  require(boxDensity <= 20000, "--box-density must lie in (0, 20000] kg/m^3");
+  require(4 * dx <= tankSize.minCoeff() && 2 * dx <= size.minCoeff(), "--dx is too coarse for the tank or the box");
+  require(Real(boxes) * size.x() < tankSize.x() && size.y() < tankSize.y(),
+          "--boxes/--box-size: the boxes do not fit side by side in the tank");
+  require(boxVelocity.allFinite() && boxVelocity.norm() <= kMaxBoxSpeed,
+          "--box-velocity must be finite and at most " + std::to_string(int(kMaxBoxSpeed)) + " m/s");
+  m_depth = Real(particlesAcross(Real(waterDepth), dx)) * dx;
+  m_inner = Aabb{Vec3::Zero(), tankSize};
+  const std::vector<Vec3> centres = centresAt(dx);
+  SceneLayout layout;
+  layout.tank = m_inner;
+  layout.fluid = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(tankSize.x(), tankSize.y(), m_depth)}, dx);
+  layout.walls.addObject(sampleTankWalls(m_inner, dx));
+  layout.height = m_depth;
+  const Real impact = impactSpeed(centres);
+  if (impact > std::sqrt(Real(2 * 9.81) * m_depth)) layout.speed = impact;
+  layout.timeStepScale = Real(timeStepScale);
+  for (const Vec3& centre : centres) {
+    coupling::RigidBodyDef body;
+    body.shape = coupling::BoxShape{size};
+    body.density = Real(boxDensity);
+    body.dynamic = !hold;
+    body.contactMargin = Real(0.5) * dx;
+    body.position = centre;
+    body.linearVelocity = hold ? Vec3::Zero() : toVec3(boxVelocity);
+    body.orientation = Eigen::Quaternion<Real>(Eigen::AngleAxis<Real>(Real(tiltDegrees) * kPi / 180, Vec3::UnitX()));
+    layout.bodies.push_back(body);
+  }
+  return layout;
+}
+
+double FloatingBoxScene::waterLevel(const SceneInstance& instance) const {
+  const FluidSampler sampler(instance.simulation());
+  const Real dx = instance.simulation().parameters().particleSpacing;
+  // Near a corner, two spacings from the walls, away from the boxes.
+  return sampler.waterHeight(Real(2) * dx + Real(0.5) * dx, Real(2.5) * dx, 0, m_inner.upper.z());
+}
+
+double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) const {
+  const coupling::RigidBodyWorld& world = *instance.world();
+  const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(world.definition(box).shape).size;
+  const auto q = world.orientation(box);
+  const Vec3 c = world.position(box);
+  double lowest = 1e30;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 local(corner & 1 ? half.x() : -half.x(), corner & 2 ? half.y() : -half.y(), corner & 4 ? half.z() : -half.z());
+    lowest = std::min(lowest, double((c + q * local).z()));
+  }
+  return waterLevel(instance) - lowest;
+}
+
+ProbeSet FloatingBoxScene::probes(const SceneInstance& instance) const {
+  ProbeSet probes;
+  probes.columns = {"water_level"};
+  probes.interval = 0.01;
+  const std::size_t count = instance.world()->bodyCount();
+  for (std::size_t b = 0; b < count; ++b) probes.columns.push_back("draft_" + std::to_string(b));
+  probes.sample = [this, &instance, count](const FluidSampler&) {
+    std::vector<double> values{waterLevel(instance)};
+    for (std::size_t b = 0; b < count; ++b) values.push_back(draft(instance, b));
+    return values;
+  };
+  return probes;
+}
+
+SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const SceneReport&) const {
+  const coupling::RigidBodyWorld& world = *instance.world();
+  const double expected = boxDensity / double(instance.simulation().parameters().restDensity) * boxSize.z();
+  SceneValidation v;
+  double worst = 0;
+  std::string drafts = "draft";
+  for (std::size_t b = 0; b < world.bodyCount(); ++b) {
+    const double d = draft(instance, b);
+    const double tilt = sph::scenes::tiltDegrees(world.orientation(b));
+    v.json["draft"].push_back(d);
+    v.json["tilt_degrees"].push_back(tilt);
+    worst = std::max(worst, std::abs(d - expected));
+    char text[96];
+    std::snprintf(text, sizeof(text), " %.4f m (tilt %.1f deg)", d, tilt);
+    drafts += text;
+  }
+  v.json["archimedes_draft"] = expected;
+  v.json["worst_draft_error"] = worst;
+  v.json["coupling_seconds"] = instance.couplingSeconds();
+  char text[96];
+  std::snprintf(text, sizeof(text), " vs Archimedes %.4f m; coupling %.2f s", expected, instance.couplingSeconds());
+  v.lines.push_back(drafts + text);
+  return v;
+}
+
+}  // namespace sph::scenes

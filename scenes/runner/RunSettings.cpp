@@ -1,0 +1,106 @@
+#include "RunSettings.hpp"
+
+#include <array>
+#include <vector>
+
+#include "sph/solvers/PressureSolver.hpp"
+
+namespace sph::scenes {
+
+namespace {
+
+std::vector<std::string_view> solverChoices() {
+  std::vector<std::string_view> names;
+  for (const SolverEntry& entry : solverRegistry()) names.push_back(entry.name);
+  names.push_back("classic");  // alias of --solver wcsph --eos linear
+  return names;
+}
+
+std::string solverHelp() {
+  std::string help = "pressure solver:";
+  for (const SolverEntry& entry : solverRegistry()) help += " " + std::string(entry.name) + ", " + std::string(entry.help) + ";";
+  return help + " classic = wcsph with --eos linear (the seed's EOS)";
+}
+
+constexpr std::array<std::string_view, 3> kEosChoices{"tait", "linear", "classic"};
+constexpr std::array<std::string_view, 3> kKernelChoices{"cubic", "wendland", "muller"};
+constexpr std::array<std::string_view, 2> kPressureForceChoices{"monaghan1992", "muller2003"};
+constexpr std::array<std::string_view, 2> kWallFrictionChoices{"law-of-the-wall", "free-slip"};
+
+}  // namespace
+
+void RunSettings::declare(SettingVisitor& v) {
+  using K = SettingKind;
+  static const std::vector<std::string_view> solvers = solverChoices();
+  static const std::string solverText = solverHelp();
+  v.number(particleSpacing, {"--dx", "m", "particle spacing"}, kPositive);
+  v.choice(solver, {"--solver", "", solverText}, solvers);
+  v.choice(eos, {"--eos", "", "equation of state of wcsph: tait (p = B ((rho/rho0)^7 - 1)) or linear (p = k (rho - rho0), the seed's classic)"}, kEosChoices);
+  v.choice(kernel, {"--kernel", "", "kernel: cubic spline, Wendland C2 or muller (poly6 density, spiky gradient)"}, kKernelChoices);
+  v.choice(pressureForce, {"--pressure-force", "", "wcsph's pressure force: monaghan1992 (symmetric, consistent) or muller2003 (the seed's (p_i + p_j) / 2 form: twice the hydrostatic pressure in still water)"}, kPressureForceChoices);
+  v.number(targetDensityError, {"--target-density-error", "", "density error the automatic parameters aim at: WCSPH's speed of sound c0 = max(U, sqrt(g H)) / sqrt(target), the linear stiffness k = c0^2, DFSPH's tolerance min(0.01 %, target / 100)"}, Range{0, 0.2, true, false});
+  v.number(soundSpeed, {"--sound-speed", "m/s", "speed of sound c0 (wcsph); default from the target"}, kPositive);
+  v.number(stiffness, {"--stiffness", "m^2/s^2", "linear EOS stiffness k (--eos linear); default c0^2"}, kPositive);
+  v.number(cfl, {"--cfl", "", "CFL factor of the time step, (0, 1]; default 0.4 (stable: 0.4 wcsph, 0.6 dfsph)"}, Range{0, 1, true, false});
+  v.number(viscosity, {"--viscosity", "m^2/s", "kinematic viscosity nu; default alpha h c0 / 10 (see --alpha)"}, kNonNegative);
+  v.number(alpha, {"--alpha", "", "artificial viscosity alpha: nu = alpha h c0 / 10; default the scene's"}, kNonNegative);
+  v.number(densityTolerance, {"--density-tolerance", "", "dfsph: mean density error to reach, (0, 0.1]; default min(1e-4, target / 100)"}, Range{0, 0.1, true, false});
+  v.number(divergenceTolerance, {"--divergence-tolerance", "", "dfsph: mean divergence error to reach, (0, 0.1]; default 10 x the density tolerance"}, Range{0, 0.1, true, false});
+  v.choice(wallFriction, {"--wall-friction", "", "shear of the static walls: law-of-the-wall (a smooth floor's friction on water, Spalding's law at the first particle layer) or free-slip"}, kWallFrictionChoices);
+  v.number(endTime, {"--end-time", "s", "simulated time", K::Run}, kPositive);
+  v.number(fps, {"--fps", "", "frames written per simulated second", K::Run}, kPositive);
+  v.text(outputFolder, {"--out", "", "output folder (default results/<scene>)", K::Run}, "DIR");
+  v.flag(noOutput, {"--no-output", "", "write nothing but the summary lines", K::Run});
+  v.flag(writeBoundary, {"--write-boundary", "", "also write the boundary particles (boundary.vtp)", K::Run});
+  v.integer(threads, {"--threads", "", "OpenMP threads, 0 = all cores", K::Run}, 0, 1024);
+  v.count(maxSteps, {"--max-steps", "", "stop after this many steps, counting those before a checkpoint (0: no limit)", K::Run});
+  v.number(bodyRate, {"--body-rate", "", "rows of bodies.csv per simulated second (default: one per frame)", K::Run}, kPositive);
+  v.number(checkpointEvery, {"--checkpoint-every", "s", "write <out>/checkpoint.bin, the full state (latest only, atomically), every SECONDS of simulated time; continue with --resume", K::Run}, kPositive);
+  v.text(resumeFolder, {"--resume", "", "continue the run whose checkpoint.bin is in DIR, writing into DIR (or --out): same scene and physics flags", K::Run}, "DIR");
+  v.flag(stateDigest, {"--state-digest", "", "print a 64-bit digest of the final state (fluid by particle id, bodies, probe rows): two builds that print the same digest computed the same results bit for bit", K::Run});
+}
+
+ParameterOverrides RunSettings::overrides() const {
+  auto real = [](const std::optional<double>& x) { return x ? std::optional<Real>(Real(*x)) : std::nullopt; };
+  ParameterOverrides o;
+  o.soundSpeed = real(soundSpeed);
+  o.stiffness = real(stiffness);
+  o.cfl = real(cfl);
+  o.viscosity = real(viscosity);
+  o.alpha = real(alpha);
+  o.densityTolerance = real(densityTolerance);
+  o.divergenceTolerance = real(divergenceTolerance);
+  if (wallFriction != "law-of-the-wall") o.wallLaw = false;  // recorded as overridden only when it changes the default
+  return o;
+}
+
+std::string RunSettings::aliasNote() const {
+  if (solver == "classic") return "note: --solver classic is --solver wcsph --eos linear";
+  if (eos == "classic") return "note: --eos classic is --eos linear";
+  return {};
+}
+
+std::string checkRunSettings(const RunSettings& run, const std::function<bool(std::string_view)>& given) {
+  const SolverEntry* solver = findSolver(run.solverName());
+  if (!solver) return "--solver: unknown solver '" + run.solver + "'";
+  if (run.soundSpeed && run.stiffness) return "--sound-speed and --stiffness both set the speed of sound; give one";
+  if (run.solver == "classic" && given("--eos") && run.eos == "tait")
+    return "--solver classic is wcsph with the linear EOS: it contradicts --eos tait";
+  if (run.stiffness && run.eosChoice() != EosChoice::Linear)
+    return "--stiffness is the linear EOS's: it needs --eos linear";
+  if (!solver->traits.hasSoundSpeed) {
+    if (run.soundSpeed || run.stiffness)
+      return std::string(run.soundSpeed ? "--sound-speed" : "--stiffness") + " has no effect with --solver " +
+             run.solver + " (no EOS)";
+    if (given("--eos")) return "--eos has no effect with --solver " + run.solver + " (no EOS)";
+    if (given("--pressure-force")) return "--pressure-force has no effect with --solver " + run.solver;
+  }
+  if (!solver->traits.iterative && (run.densityTolerance || run.divergenceTolerance))
+    return std::string(run.densityTolerance ? "--density-tolerance" : "--divergence-tolerance") +
+           " is an iterative solver's: it needs --solver dfsph";
+  if (run.checkpointEvery > 0 && run.noOutput) return "--checkpoint-every: excluded by --no-output";
+  if (!run.resumeFolder.empty() && run.noOutput) return "--resume: excluded by --no-output";
+  return {};
+}
+
+}  // namespace sph::scenes

@@ -1,0 +1,160 @@
+#include "RunSummary.hpp"
+
+#include <cstdio>
+
+#include "sph/solvers/PressureSolver.hpp"
+
+namespace sph::scenes {
+
+namespace {
+
+template <class T>
+nlohmann::json orNull(const std::optional<T>& value) {
+  return value ? nlohmann::json(double(*value)) : nlohmann::json(nullptr);
+}
+
+bool iterative(const FluidParameters& p) {
+  const SolverEntry* entry = findSolver(p.solver);
+  return entry && entry->traits.iterative;
+}
+
+nlohmann::json parametersJson(const Simulation& sim) {
+  const FluidParameters& p = sim.parameters();
+  return {{"dx", p.particleSpacing},
+          {"support_radius", p.supportRadius()},
+          {"rest_density", p.restDensity},
+          {"kernel", std::string(kernelName(p.kernel))},
+          {"pressure_force", p.pressureForce == PressureForce::Muller2003 ? "muller2003" : "monaghan1992"},
+          {"boundary_model", p.boundary.model},
+          {"sound_speed", soundSpeed(p.eos)},
+          {"viscosity", p.viscosity},
+          {"wall_viscosity", p.effectiveWallViscosity()},
+          {"gravity", {p.gravity.x(), p.gravity.y(), p.gravity.z()}},
+          {"cfl", p.timeStep.cfl},
+          {"max_time_step", p.timeStep.maxTimeStep},
+          {"threads", sim.executor().threads()}};
+}
+
+nlohmann::json iterationsJson(const FluidParameters& p, const SceneReport& r) {
+  const auto& d = p.incompressible;
+  return {{"density_tolerance", d.densityTolerance},
+          {"divergence_tolerance", d.divergenceTolerance},
+          {"min_iterations", d.minIterations},
+          {"max_iterations", d.maxIterations},
+          {"density_iterations", {{"mean", r.meanDensityIterations}, {"max", r.maxDensityIterations}}},
+          {"divergence_iterations", {{"mean", r.meanDivergenceIterations}, {"max", r.maxDivergenceIterations}}},
+          {"worst_density_error_reached", r.worstSolvedDensityError},
+          {"worst_divergence_error_reached", r.worstSolvedDivergenceError}};
+}
+
+double updatesPerSecond(const Simulation& sim, const SceneReport& report) {
+  return report.wallSeconds > 0 ? double(sim.fluidCount()) * double(report.stepsRun) / report.wallSeconds : 0.0;
+}
+
+}  // namespace
+
+nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
+  const FluidParameters& p = c.parameters;
+  const ParameterOverrides& o = c.overrides;
+  nlohmann::json j;
+  j["target_density_error"] = c.scales.targetDensityError;
+  j["characteristic_height"] = c.scales.height;
+  j["characteristic_speed"] = c.scales.speedValue();
+  j["sound_speed"] = c.soundSpeed;
+  j["stiffness"] = c.stiffness;
+  j["alpha"] = c.alpha;
+  j["viscosity"] = p.viscosity;
+  j["cfl"] = c.cfl();
+  j["force_factor"] = p.timeStep.force;
+  j["viscous_factor"] = p.timeStep.viscous;
+  j["max_time_step"] = p.timeStep.maxTimeStep;
+  if (iterative(p)) {
+    j["density_tolerance"] = p.incompressible.densityTolerance;
+    j["divergence_tolerance"] = p.incompressible.divergenceTolerance;
+  }
+  j["overridden"] = {{"sound_speed", orNull(o.soundSpeed)},
+                     {"stiffness", orNull(o.stiffness)},
+                     {"viscosity", orNull(o.viscosity)},
+                     {"alpha", orNull(o.alpha)},
+                     {"cfl", orNull(o.cfl)},
+                     {"density_tolerance", orNull(o.densityTolerance)},
+                     {"divergence_tolerance", orNull(o.divergenceTolerance)}};
+  j["wall_friction"] = p.boundary.wallLaw.enabled ? "law-of-the-wall" : "free-slip";
+  if (p.boundary.wallLaw.enabled) j["wall_law_molecular_viscosity"] = p.boundary.wallLaw.molecularViscosity;
+  j["overridden"]["wall_friction"] =
+      o.wallLaw ? nlohmann::json(*o.wallLaw ? "law-of-the-wall" : "free-slip") : nlohmann::json(nullptr);
+  j["warnings"] = c.warnings;
+  return j;
+}
+
+nlohmann::json runSummary(const std::string& scene, const SceneInstance& instance, const RunSettings& run,
+                          const SceneReport& report) {
+  const Simulation& sim = instance.simulation();
+  const FluidParameters& p = sim.parameters();
+  nlohmann::json j;
+  j["scene"] = scene;
+  j["solver"] = p.solver;
+  j["eos"] = std::holds_alternative<LinearEos>(p.eos) ? "linear" : "tait";
+  j["parameters"] = parametersJson(sim);
+  j["parameter_choice"] = parameterChoiceJson(instance.parameterChoice());
+  for (const Stage& stage : sim.pipeline()) j["pipeline"].push_back(stage.name);
+  j["particles"] = {{"fluid", sim.fluidCount()},
+                    {"boundary", sim.boundary().size()},
+                    {"bodies", sim.bodies().size()},
+                    {"spilled", sim.spilledCount()}};
+  j["steps"] = sim.stepCount();
+  j["simulated_time"] = sim.time();
+  j["end_time"] = run.endTime;
+  j["wall_seconds"] = report.wallSeconds;
+  j["particle_updates_per_second"] = updatesPerSecond(sim, report);
+  nlohmann::json phases;
+  for (std::size_t k = 0; k < kPhaseNames.size(); ++k) phases[std::string(kPhaseNames[k])] = sim.profile().seconds[k];
+  phases["output"] = report.outputSeconds;
+  phases["coupling"] = instance.couplingSeconds();
+  j["phase_seconds"] = phases;
+  j["density_error"] = {{"max", report.worstDensityError.max},
+                        {"max_of_mean", report.worstDensityError.mean},
+                        {"mean", report.meanDensityError}};
+  if (iterative(p)) j["pressure_iterations"] = iterationsJson(p, report);
+  j["mean_time_step"] = sim.stepCount() > 0 ? sim.time() / double(sim.stepCount()) : 0.0;
+  j["frames"] = report.frames;
+  if (run.checkpointEvery > 0) j["checkpoint_every"] = run.checkpointEvery;
+  if (report.resumedStep)
+    j["resumed_from"] = {{"folder", run.resumeFolder}, {"step", *report.resumedStep}, {"time", report.resumedTime}};
+  if (report.failure)
+    j["failure"] = {{"check", report.failure->check},
+                    {"message", report.failure->message},
+                    {"step", sim.stepCount()},
+                    {"time", sim.time()}};
+  return j;
+}
+
+void printStart(const std::string& scene, const SceneInstance& instance) {
+  const Simulation& sim = instance.simulation();
+  std::printf("%s: %zu fluid particles, %zu boundary particles", scene.c_str(), sim.fluidCount(), sim.boundary().size());
+  if (instance.world())
+    std::printf(", %zu particles on %zu bod%s", sim.bodies().size(), instance.world()->bodyCount(),
+                instance.world()->bodyCount() == 1 ? "y" : "ies");
+  std::printf(", dx %.4g m, %d thread(s)\n", double(sim.parameters().particleSpacing), sim.executor().threads());
+  const ParameterChoice& choice = instance.parameterChoice();
+  std::printf("%s: %s\n", scene.c_str(), choice.summary().c_str());
+  std::fflush(stdout);
+  for (const std::string& warning : choice.warnings) std::fprintf(stderr, "%s: %s\n", scene.c_str(), warning.c_str());
+}
+
+void printEnd(const std::string& scene, const SceneInstance& instance, const SceneReport& report,
+              const SceneValidation& validation) {
+  const Simulation& sim = instance.simulation();
+  std::printf("%s: %llu steps, %.1f s wall, %.3g particle-updates/s, max density error %.2f %%\n", scene.c_str(),
+              static_cast<unsigned long long>(sim.stepCount()), report.wallSeconds, updatesPerSecond(sim, report),
+              100 * report.worstDensityError.max);
+  std::printf("%s: time per phase:", scene.c_str());
+  for (std::size_t k = 0; k < kPhaseNames.size(); ++k)
+    std::printf(" %s %.1f %%", std::string(kPhaseNames[k]).c_str(),
+                report.wallSeconds > 0 ? 100 * sim.profile().seconds[k] / report.wallSeconds : 0.0);
+  std::printf("\n");
+  for (const std::string& line : validation.lines) std::printf("%s: %s\n", scene.c_str(), line.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace sph::scenes

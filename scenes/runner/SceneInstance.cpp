@@ -1,0 +1,122 @@
+#include "SceneInstance.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "Checkpoint.hpp"
+#include "sph/coupling/ShapeMesh.hpp"
+
+namespace sph::scenes {
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+ParameterChoice chooseFor(const SceneLayout& layout, const Scene& scene, const RunSettings& run) {
+  FluidParameters base;
+  base.kernel = run.kernelChoice();
+  base.pressureForce = run.pressureForceChoice();
+  base.boundary.wallViscosity = layout.wallViscosity;
+  FlowScales scales;
+  scales.particleSpacing = Real(run.particleSpacing);
+  scales.height = layout.height;
+  scales.speed = layout.speed;
+  scales.targetDensityError = Real(run.targetDensityError);
+  ParameterChoice choice = chooseParameters(scales, run.eosChoice(), run.solverName(), run.overrides(), base,
+                                            Real(scene.defaultAlpha(run)));
+  TimeStepLimits& limits = choice.parameters.timeStep;
+  const Real scale = layout.timeStepScale;
+  if (!(scale > 0 && scale * limits.cfl <= 1 && scale * limits.force <= 1))
+    throw std::invalid_argument("time-step scale must lie in (0, " + std::to_string(1 / limits.cfl) + "]");
+  limits.cfl *= scale;
+  limits.force *= scale;
+  return choice;
+}
+
+GuardSettings guardFor(const SceneLayout& layout, const ParameterChoice& choice, EosChoice eos,
+                       const coupling::RigidBodyWorld* world) {
+  GuardSettings guard;
+  const Real margin = choice.parameters.supportRadius();
+  const Real c0 = choice.soundSpeed;
+  // Above an open tank a splash flies freely, as high as a particle below
+  // the runaway speed c0 can go.
+  const Real headroom = layout.headroom ? *layout.headroom : c0 * c0 / Real(2 * kGravity);
+  guard.domain = Aabb{layout.tank.lower - Vec3::Constant(margin), layout.tank.upper + Vec3(margin, margin, headroom)};
+  // The rim row of wall particles, dx/2 below the rim, holds no splash.
+  if (layout.openTop) guard.spillHeight = layout.tank.upper.z() - margin;
+  guard.maxSpeed = c0;
+  // Not with the linear EOS: its tension at the free surface stores energy in
+  // the lattice start (measured: +8 % in the first step of a still tank).
+  if (layout.energyGuard && eos != EosChoice::Linear) guard.maxEnergyGrowth = kSceneEnergyGrowth;
+  for (std::size_t b = 0; world && b < world->bodyCount(); ++b)  // what the bodies can hand the fluid
+    guard.energyInflow += world->mass(b) * (0.5 * double(world->linearVelocity(b).squaredNorm()) +
+                                            kGravity * double(world->position(b).z() - guard.domain.lower.z()));
+  return guard;
+}
+
+}  // namespace
+
+SceneInstance::SceneInstance(Scene& scene, const RunSettings& run) {
+  SceneLayout layout = scene.layout(run);
+  m_choice = chooseFor(layout, scene, run);
+  m_tank = layout.tank;
+  m_obstacles = std::move(layout.obstacles);
+  const FluidParameters& fluid = m_choice.parameters;
+  const Real dx = fluid.particleSpacing;
+  DynamicBoundary bodies;
+  if (!layout.bodies.empty()) {
+    m_world = std::make_unique<coupling::RigidBodyWorld>(fluid.gravity);
+    m_world->addTankWalls(layout.tank, Real(0.1));
+    for (const coupling::RigidBodyDef& body : layout.bodies) m_world->addBody(body);
+    layout.fluid = coupling::removeFluidInBodies(layout.fluid, *m_world, dx);
+    bodies = coupling::sampleBodies(*m_world, dx);
+  }
+  if (layout.fluid.empty()) throw std::invalid_argument("--dx: the scene holds no fluid particle at this spacing");
+  const GuardSettings guard = guardFor(layout, m_choice, run.eosChoice(), m_world.get());
+  m_simulation.emplace(fluid, layout.fluid, std::move(layout.walls), guard, Executor(run.threads), std::move(bodies));
+  if (m_world) m_coupling = std::make_unique<coupling::FluidBodyCoupling>(*m_world, *m_simulation);
+}
+
+std::optional<GuardViolation> SceneInstance::step() { return m_coupling ? m_coupling->step() : m_simulation->step(); }
+
+std::vector<BodySnapshot> SceneInstance::bodySnapshots() const {
+  std::vector<BodySnapshot> snapshots;
+  if (m_world) snapshots = snapshotsOf(*m_world, m_simulation->bodies());
+  const auto forces = m_simulation->boundaryForces();
+  const auto objects = m_simulation->boundary().objects();
+  const auto positions = m_simulation->boundary().positions();
+  for (const MeasuredObstacle& obstacle : m_obstacles) {
+    BodySnapshot state;
+    state.position = obstacle.centre;
+    Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
+    for (std::size_t b = 0; b < forces.size(); ++b) {  // in particle order: thread-count independent
+      if (objects[b] != obstacle.object) continue;
+      force += forces[b].cast<double>();
+      torque += (positions[b] - state.position).cast<double>().cross(forces[b].cast<double>());
+    }
+    state.force = force.cast<Real>();
+    state.torque = torque.cast<Real>();
+    snapshots.push_back(state);
+  }
+  return snapshots;
+}
+
+std::vector<TriangleMesh> SceneInstance::bodyMeshes() const {
+  std::vector<TriangleMesh> meshes;
+  if (m_world) meshes = meshesOf(*m_world);
+  for (const MeasuredObstacle& obstacle : m_obstacles) meshes.push_back(obstacle.mesh);
+  return meshes;
+}
+
+void SceneInstance::saveBodies(CheckpointWriter& out) const {
+  if (m_world) putBodyStates(out, *m_world);
+}
+
+void SceneInstance::loadBodies(CheckpointReader& in) {
+  if (!m_world) return;
+  restoreBodyStates(in, *m_world);
+  m_coupling->pushBodyStates();
+}
+
+}  // namespace sph::scenes
