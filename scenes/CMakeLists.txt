@@ -7,6 +7,7 @@ add_library(scene_common
   runner/ReferenceData.cpp
   runner/RunSettings.cpp
   runner/RunSummary.cpp
+  runner/Scene.cpp
   runner/SceneApplication.cpp
   runner/SceneInstance.cpp
   runner/SceneRunner.cpp

@@ -112,6 +112,27 @@ if(SPH_BUILD_SCENES)
   endforeach()
 endif()
 
+# Identity: short runs of every scene must give the digests recorded before
+# the refactors they guard (stability/state-digests.txt), on 1 and 2 threads.
+if(SPH_BUILD_SCENES)
+  add_executable(sph_state_digest stability/StateDigest.cpp)
+  target_link_libraries(sph_state_digest PRIVATE scene_common)
+  set_target_properties(sph_state_digest PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  file(STRINGS stability/state-digests.txt digest_cases REGEX "^[a-z0-9_]+\\|")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/state-digests.txt)
+  foreach(case IN LISTS digest_cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 scene)
+    list(GET parts 2 flags)
+    list(GET parts 3 digest)
+    separate_arguments(flags)
+    add_test(NAME digest_${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_digest.sh $<TARGET_FILE:sph_state_digest> ${digest} ${scene} ${flags})
+    set_tests_properties(digest_${name} PROPERTIES LABELS digest PROCESSORS 2)
+  endforeach()
+endif()
+
 # Stability: checkpoints and determinism, through the scene executables.
 # compare_runs compares two output folders frame by frame (positions matched
 # by particle id, every array, probes.csv, bodies.csv); run_pair.sh makes the

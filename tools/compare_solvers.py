@@ -39,7 +39,7 @@ def main():
             v = run.get("validation", {})
             heights = v.get("height_rms_error_0_2s", {})
             p1 = v.get("P1", {})
-            d = run.get("dfsph", {})
+            d = run.get("pressure_iterations", {})
             rows.append([
                 solver, f"{dx:.4f}", str(run["particles"]["fluid"]), str(run["steps"]),
                 f"{run['wall_seconds'] / max(run['simulated_time'], 1e-12):.1f}",

@@ -52,13 +52,10 @@ std::vector<Vec3> cylinderSurface(Real radius, Real height, Real dx) {
   return points;
 }
 
-/// Points on every face of the hull on a lattice of spacing <= dx, moved onto
-/// the hull shrunk by dx/2 (every face plane moved inwards by dx/2; edges and
-/// corners by alternating projections onto the violated planes); points
-/// closer than 0.4 dx to one already taken are dropped.
-std::vector<Vec3> hullSurface(const ConvexHullShape& hull, Real dx) {
+/// Points on every face of the hull on a lattice of spacing <= dx, each moved
+/// dx/2 inwards along its face's normal.
+std::vector<Vec3> hullFaceLattice(const TriangleMesh& mesh, Real dx) {
   std::vector<Vec3> candidates;
-  const TriangleMesh& mesh = *hull.mesh;
   for (const auto& t : mesh.triangles) {
     const Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
     const Vec3 normal = (b - a).cross(c - a);
@@ -77,8 +74,13 @@ std::vector<Vec3> hullSurface(const ConvexHullShape& hull, Real dx) {
     for (int k = 0; k <= nbc; ++k)  // the edge b-c itself, which the grid may miss
       candidates.push_back(b + (Real(k) / Real(nbc)) * (c - b) + inset);
   }
-  const Real depth = Real(0.5) * dx;
-  for (Vec3& x : candidates)
+  return candidates;
+}
+
+/// Moves each point onto the hull shrunk by `depth` (every face plane moved
+/// inwards; edges and corners by alternating projections onto the violated planes).
+void projectIntoShrunkHull(std::vector<Vec3>& points, const ConvexHullShape& hull, Real depth, Real dx) {
+  for (Vec3& x : points)
     for (int pass = 0; pass < 16; ++pass) {
       bool moved = false;
       for (const auto& plane : hull.planes) {
@@ -90,24 +92,29 @@ std::vector<Vec3> hullSurface(const ConvexHullShape& hull, Real dx) {
       }
       if (!moved) break;
     }
-  // Corners first, then edges, then faces: the thinning below keeps the
-  // points on the most planes, so that the shrunk hull's corners and edges
-  // are sampled exactly.
+}
+
+/// Corners first, then edges, then faces (stable): the thinning keeps the
+/// points on the most planes, so that the shrunk hull's corners and edges
+/// are sampled exactly.
+std::vector<Vec3> cornersFirst(const std::vector<Vec3>& points, const ConvexHullShape& hull, Real depth, Real dx) {
   std::vector<std::pair<int, std::size_t>> order;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
+  for (std::size_t k = 0; k < points.size(); ++k) {
     int planes = 0;
     for (const auto& plane : hull.planes)
-      planes += std::abs(plane.head<3>().dot(candidates[k]) - (plane.w() - depth)) < Real(1e-3) * dx ? 1 : 0;
+      planes += std::abs(plane.head<3>().dot(points[k]) - (plane.w() - depth)) < Real(1e-3) * dx ? 1 : 0;
     order.emplace_back(-planes, k);
   }
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Vec3> sorted;
-  sorted.reserve(candidates.size());
-  for (const auto& [planes, k] : order) sorted.push_back(candidates[k]);
-  candidates.swap(sorted);
-  // Thin out with a hash grid of cell 0.4 dx (a radius of dx/2 leaves holes
-  // of up to 1.05 dx next to the greedy choice).
-  const Real cell = Real(0.5) * dx;
+  sorted.reserve(points.size());
+  for (const auto& [planes, k] : order) sorted.push_back(points[k]);
+  return sorted;
+}
+
+/// Drops every point closer than `cell` to one already taken, in order,
+/// with a hash grid of that cell size.
+std::vector<Vec3> thinOut(const std::vector<Vec3>& candidates, Real cell) {
   auto key = [&](const Vec3& x, int dx0, int dy0, int dz0) {
     const long long i = std::llround(std::floor(x.x() / cell)) + dx0, j = std::llround(std::floor(x.y() / cell)) + dy0,
                     k = std::llround(std::floor(x.z() / cell)) + dz0;
@@ -128,6 +135,16 @@ std::vector<Vec3> hullSurface(const ConvexHullShape& hull, Real dx) {
     points.push_back(x);
   }
   return points;
+}
+
+/// The hull's surface, dx/2 inside it: a face lattice projected onto the
+/// shrunk hull and thinned to one point per 0.5 dx cell (a radius of dx/2
+/// leaves holes of up to 1.05 dx next to the greedy choice).
+std::vector<Vec3> hullSurface(const ConvexHullShape& hull, Real dx) {
+  const Real depth = Real(0.5) * dx;
+  std::vector<Vec3> candidates = hullFaceLattice(*hull.mesh, dx);
+  projectIntoShrunkHull(candidates, hull, depth, dx);
+  return thinOut(cornersFirst(candidates, hull, depth, dx), Real(0.5) * dx);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "LayoutTools.hpp"
 #include "SceneInstance.hpp"
 #include "sph/BoxSampling.hpp"
 #include "sph/coupling/ShapeMesh.hpp"
@@ -12,21 +13,15 @@ namespace sph::scenes {
 
 namespace {
 
-void require(bool condition, const std::string& message) {
-  if (!condition) throw std::invalid_argument(message);
-}
-
-Vec3 toVec3(const Vec3d& v) { return Vec3(Real(v.x()), Real(v.y()), Real(v.z())); }
-
 constexpr std::array<std::string_view, 2> kObstacleModes{"static", "dynamic"};
 
 }  // namespace
 
-SceneInfo DamBreakOnObstacleScene::info() const {
-  return {"dam-break-on-obstacle",
-          "SPHERIC Test 2, a dam break on a box obstacle; --obstacle dynamic makes the box a Bullet body.",
-          "the MARIN measurements of Kleefsman et al. 2005 (heights H1-H4, pressures P1-P8)"};
-}
+DamBreakOnObstacleScene::DamBreakOnObstacleScene()
+    : Scene({"dam-break-on-obstacle",
+             "SPHERIC Test 2, a dam break on a box obstacle; --obstacle dynamic makes the box a Bullet body.",
+             "the MARIN measurements of Kleefsman et al. 2005 (heights H1-H4, pressures P1-P8)"},
+            {.particleSpacing = 0.55 / 15, .endTime = 6, .fps = 25, .alpha = 0.1}) {}
 
 void DamBreakOnObstacleScene::declare(SettingVisitor& v) {
   v.vector(tank, {"--tank", "m", "tank inner size LX LY LZ"}, kPositive);
@@ -38,12 +33,6 @@ void DamBreakOnObstacleScene::declare(SettingVisitor& v) {
            kObstacleModes);
   v.number(obstacleDensity, {"--obstacle-density", "kg/m^3", "dynamic obstacle's density, (0, 20000]"}, kPositive);
   v.text(probeFile, {"--probes", "", "CSV name,kind,x,y,z (kind height|pressure) replacing H1-H4, P1-P8"}, "FILE");
-}
-
-void DamBreakOnObstacleScene::adjustDefaults(RunSettings& run) const {
-  run.particleSpacing = double(Real(0.55 / 15));
-  run.endTime = 6;
-  run.fps = 25;
 }
 
 std::vector<Vec3> DamBreakOnObstacleScene::waterAt(Real dx) const {

@@ -39,10 +39,8 @@ class DamBreakOnObstacleScene final : public Scene {
   double obstacleDensity = 800;            ///< --obstacle-density [kg/m^3] (dynamic)
   std::string probeFile;                   ///< --probes FILE, replacing H1-H4, P1-P8
 
-  SceneInfo info() const override;
+  DamBreakOnObstacleScene();
   void declare(SettingVisitor& v) override;
-  void adjustDefaults(RunSettings& run) const override;
-  double defaultAlpha(const RunSettings&) const override { return 0.1; }
   SceneLayout layout(const RunSettings& run) override;
   ProbeSet probes(const SceneInstance& instance) const override;
   SceneValidation validate(const SceneInstance& instance, const SceneReport& report) const override;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "LayoutTools.hpp"
 #include "ReferenceData.hpp"
 #include "SceneInstance.hpp"
 #include "SceneRunner.hpp"
@@ -12,27 +13,19 @@
 namespace sph::scenes {
 
 namespace {
-void require(bool condition, const std::string& message) {
-  if (!condition) throw std::invalid_argument(message);
-}
 constexpr double kGravity = 9.81;
 }  // namespace
 
-SceneInfo DamBreakScene::info() const {
-  return {"dam-break", "collapse of a water column on a dry floor, in a thin slice of tank.",
-          "Martin & Moyce 1952, the surge front against time"};
-}
+DamBreakScene::DamBreakScene()
+    : Scene({"dam-break", "collapse of a water column on a dry floor, in a thin slice of tank.",
+             "Martin & Moyce 1952, the surge front against time"},
+            {.particleSpacing = 0.05715 / 20, .endTime = 0.3, .alpha = 0.1}) {}
 
 void DamBreakScene::declare(SettingVisitor& v) {
   v.number(columnWidth, {"--column-width", "m", "water column width a"}, kPositive);
   v.number(columnHeight, {"--column-height", "m", "water column height (2a for the reference)"}, kPositive);
   v.number(tankLength, {"--tank-length", "m", "tank length along the flow"}, kPositive);
   v.number(tankWidth, {"--tank-width", "m", "tank width across the slice"}, kPositive);
-}
-
-void DamBreakScene::adjustDefaults(RunSettings& run) const {
-  run.particleSpacing = double(Real(0.05715 / 20));
-  run.endTime = 0.3;
 }
 
 SceneLayout DamBreakScene::layout(const RunSettings& run) {

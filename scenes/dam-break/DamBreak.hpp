@@ -33,10 +33,8 @@ class DamBreakScene final : public Scene {
   double tankLength = 10 * 0.05715;   ///< --tank-length [m]
   double tankWidth = 0.02;            ///< --tank-width [m], across the slice
 
-  SceneInfo info() const override;
+  DamBreakScene();
   void declare(SettingVisitor& v) override;
-  void adjustDefaults(RunSettings& run) const override;
-  double defaultAlpha(const RunSettings&) const override { return 0.1; }
   SceneLayout layout(const RunSettings& run) override;
   ProbeSet probes(const SceneInstance& instance) const override;
   SceneValidation validate(const SceneInstance& instance, const SceneReport& report) const override;

@@ -6,32 +6,24 @@
 #include <stdexcept>
 #include <string>
 
+#include "LayoutTools.hpp"
 #include "SceneInstance.hpp"
 #include "sph/BoxSampling.hpp"
 
 namespace sph::scenes {
-
-namespace {
-
-void require(bool condition, const std::string& message) {
-  if (!condition) throw std::invalid_argument(message);
-}
-
-Vec3 toVec3(const Vec3d& v) { return Vec3(Real(v.x()), Real(v.y()), Real(v.z())); }
-
-}  // namespace
 
 double tiltDegrees(const Eigen::Quaternion<Real>& orientation) {
   const Vec3 up = orientation * Vec3::UnitZ();
   return std::acos(std::clamp(double(up.z()), -1.0, 1.0)) * 180 / M_PI;
 }
 
-SceneInfo FloatingBoxScene::info() const {
-  return {"floating-box",
-          "boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet bodies act on each other "
-          "every step.",
-          "Archimedes' principle"};
-}
+// alpha 0.5 damps the heave.
+FloatingBoxScene::FloatingBoxScene()
+    : Scene({"floating-box",
+             "boxes dropped onto still water settle at the Archimedes draft; fluid and Bullet bodies act on each "
+             "other every step.",
+             "Archimedes' principle"},
+            {.particleSpacing = 0.03, .endTime = 2.5, .fps = 25, .alpha = 0.5}) {}
 
 void FloatingBoxScene::declare(SettingVisitor& v) {
   v.vector(tank, {"--tank", "m", "tank inner size LX LY LZ"}, kPositive);
@@ -47,12 +39,6 @@ void FloatingBoxScene::declare(SettingVisitor& v) {
   v.vectors(boxCentres, {"--box-center", "m", "a box's centre X Y Z at the start, replacing --boxes and --box-z"},
             kAnyNumber);
   v.flag(hold, {"--hold", "", "hold the boxes in place; they still report the fluid's force and torque"});
-}
-
-void FloatingBoxScene::adjustDefaults(RunSettings& run) const {
-  run.particleSpacing = double(Real(0.03));
-  run.endTime = 2.5;
-  run.fps = 25;
 }
 
 std::vector<Vec3> FloatingBoxScene::centresAt(Real dx) const {

@@ -32,10 +32,8 @@ class FloatingBoxScene final : public Scene {
   /// Not a flag: scales the CFL and force time-step factors (tests sweep dt with it).
   double timeStepScale = 1;
 
-  SceneInfo info() const override;
+  FloatingBoxScene();
   void declare(SettingVisitor& v) override;
-  void adjustDefaults(RunSettings& run) const override;
-  double defaultAlpha(const RunSettings&) const override { return 0.5; }  // damps the heave
   SceneLayout layout(const RunSettings& run) override;
   ProbeSet probes(const SceneInstance& instance) const override;
   SceneValidation validate(const SceneInstance& instance, const SceneReport& report) const override;

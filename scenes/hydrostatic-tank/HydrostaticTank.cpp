@@ -11,21 +11,19 @@
 
 namespace sph::scenes {
 
-SceneInfo HydrostaticTankScene::info() const {
-  return {"hydrostatic-tank",
-          "still water in an open tank; compares the floor load with rho0 g H and reports the density error.",
-          "the hydrostatic pressure rho0 g (H - z)"};
-}
+// Still water has no flow to spoil, so WCSPH damps hard: alpha = 1 settles
+// the column's acoustic waves in ~0.3 s (0.1 leaves +-7 % pressure
+// oscillations after 1.5 s at dx = 0.02 m). DFSPH has no acoustic waves;
+// there alpha = 1 makes the wall friction carry 2-10 % of the weight, so 0.1.
+HydrostaticTankScene::HydrostaticTankScene()
+    : Scene({"hydrostatic-tank",
+             "still water in an open tank; compares the floor load with rho0 g H and reports the density error.",
+             "the hydrostatic pressure rho0 g (H - z)"},
+            {.particleSpacing = 0.02, .endTime = 1.5, .fps = 20, .alpha = 1.0, .incompressibleAlpha = 0.1}) {}
 
 void HydrostaticTankScene::declare(SettingVisitor& v) {
   v.number(depth, {"--depth", "m", "water depth, rounded to whole layers of dx"}, kPositive);
   v.number(width, {"--width", "m", "inner width of the square tank"}, kPositive);
-}
-
-void HydrostaticTankScene::adjustDefaults(RunSettings& run) const {
-  run.particleSpacing = 0.02;
-  run.endTime = 1.5;
-  run.fps = 20;
 }
 
 SceneLayout HydrostaticTankScene::layout(const RunSettings& run) {

@@ -43,14 +43,8 @@ class HydrostaticTankScene final : public Scene {
   double width = 0.4;   ///< --width [m], inner side of the square floor
   double probeInterval = 0.01;  ///< [s]
 
-  SceneInfo info() const override;
+  HydrostaticTankScene();
   void declare(SettingVisitor& v) override;
-  void adjustDefaults(RunSettings& run) const override;
-  /// Still water has no flow to spoil, so WCSPH damps hard: alpha = 1 settles
-  /// the column's acoustic waves in ~0.3 s (0.1 leaves +-7 % pressure
-  /// oscillations after 1.5 s at dx = 0.02 m). DFSPH has no acoustic waves;
-  /// there alpha = 1 makes the wall friction carry 2-10 % of the weight, so 0.1.
-  double defaultAlpha(const RunSettings& run) const override { return run.solverName() == "dfsph" ? 0.1 : 1.0; }
   SceneLayout layout(const RunSettings& run) override;
   ProbeSet probes(const SceneInstance& instance) const override;
   SceneValidation validate(const SceneInstance& instance, const SceneReport& report) const override;

@@ -1,6 +1,6 @@
 #pragma once
 /// The settings every scene takes, declared once (Settings.hpp). A scene
-/// changes the defaults it needs (Scene::adjustDefaults) before they are bound
+/// changes the defaults it needs (Scene::applyDefaults) before they are bound
 /// to the command line, so --help shows the scene's own.
 ///
 ///   physics       --dx --solver --eos --kernel --target-density-error and the

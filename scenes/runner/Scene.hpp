@@ -6,9 +6,9 @@
 /// every scene. docs/adding-a-scene.md walks through one.
 ///
 ///   class MyScene final : public Scene {
-///     SceneInfo info() const override;                   name, purpose, reference
+///    public:
+///     MyScene() : Scene(info, defaults) {}             name, purpose, reference; dx, end time, alpha
 ///     void declare(SettingVisitor&) override;           its own flags
-///     void adjustDefaults(RunSettings&) const override;  dx, end time, fps
 ///     SceneLayout layout(const RunSettings&) override;   fluid, walls, bodies
 ///     ProbeSet probes(const SceneInstance&) const override;
 ///     SceneValidation validate(const SceneInstance&, const SceneReport&) const override;
@@ -40,6 +40,16 @@ struct SceneInfo {
   std::string_view name;       ///< the executable's name
   std::string_view purpose;    ///< one line for --help
   std::string_view reference;  ///< the experiment or analytic solution it is compared with
+};
+
+/// The scene's defaults of the common settings.
+struct SceneDefaults {
+  double particleSpacing = 0.02;  ///< --dx [m]
+  double endTime = 1;             ///< --end-time [s]
+  double fps = 50;                ///< --fps
+  double alpha = 0.1;             ///< the artificial viscosity unless --alpha
+  /// With an incompressible solver, if it needs another alpha.
+  std::optional<double> incompressibleAlpha = std::nullopt;
 };
 
 /// A static obstacle whose load is reported like a body's (bodies.csv,
@@ -91,26 +101,33 @@ struct SceneValidation {
 
 class Scene {
  public:
+  Scene(SceneInfo info, SceneDefaults defaults) : m_info(info), m_defaults(std::move(defaults)) {}
   virtual ~Scene() = default;
-  virtual SceneInfo info() const = 0;
+  const SceneInfo& info() const { return m_info; }
+  const SceneDefaults& defaults() const { return m_defaults; }
+  /// Puts the scene's defaults into the common settings (before parsing,
+  /// so that --help shows them).
+  void applyDefaults(RunSettings& run) const;
+  /// The common settings with this scene's defaults (tests, benchmarks).
+  RunSettings defaultRun() const {
+    RunSettings run;
+    applyDefaults(run);
+    return run;
+  }
+  /// The artificial viscosity alpha unless --alpha, for the run's solver [-].
+  double defaultAlpha(const RunSettings& run) const;
+
   /// The scene's own settings (geometry, bodies), one line each.
   virtual void declare(SettingVisitor& visitor) = 0;
-  /// The scene's defaults of the common settings (dx, end time, fps).
-  virtual void adjustDefaults(RunSettings& run) const = 0;
-  /// The artificial viscosity alpha unless --alpha [-].
-  virtual double defaultAlpha(const RunSettings& run) const = 0;
   /// Builds the geometry at the run's dx and keeps what probes and
   /// validation need. Throws std::invalid_argument naming the flag.
   virtual SceneLayout layout(const RunSettings& run) = 0;
   virtual ProbeSet probes(const SceneInstance& instance) const = 0;
   virtual SceneValidation validate(const SceneInstance& instance, const SceneReport& report) const = 0;
 
-  /// The common settings with this scene's defaults (tests, benchmarks).
-  RunSettings defaultRun() const {
-    RunSettings run;
-    adjustDefaults(run);
-    return run;
-  }
+ private:
+  SceneInfo m_info;
+  SceneDefaults m_defaults;
 };
 
 }  // namespace sph::scenes

@@ -62,7 +62,7 @@ void writeRunJson(const SceneRunner& runner, const std::string& name, Scene& sce
 int runScene(Scene& scene, int argc, char** argv) {
   const std::string name(scene.info().name);
   RunSettings run;
-  scene.adjustDefaults(run);
+  scene.applyDefaults(run);
   if (const int code = parseSettings(scene, run, argc, argv); code >= 0) return code;
   const std::string record = parameterRecord(run, scene);
   std::shared_ptr<const std::string> payload;

@@ -202,6 +202,36 @@ Kernel chooseKernel(NeighborGather gather) {
   return Kernel::Scalar;
 }
 
+/// Puts the chunks' lists behind each other in out.indices (chunk 0 is
+/// already there, the others are in out.chunkBuffers) and shifts each
+/// chunk's offsets by the pairs before it.
+void mergeChunks(const std::vector<std::size_t>& chunkCount, std::size_t n, const Executor& executor,
+                 NeighborList& out) {
+  const int chunks = executor.threads();
+  const auto& buffers = out.chunkBuffers;
+  std::vector<std::size_t> chunkBase(static_cast<std::size_t>(chunks) + 1, 0);
+  for (int c = 0; c < chunks; ++c) chunkBase[c + 1] = chunkBase[c] + chunkCount[c];
+  if (chunkBase.back() > 0xffffffffull) throw std::runtime_error("buildNeighborList: too many pairs");
+  out.indices.resize(chunkBase.back());
+  if (chunks == 1) return;
+  // Every thread copies an equal share of what lies in the buffers (chunks
+  // 1.., at out.indices[chunkBase[1] ..]), and fixes its own chunk's offsets.
+  const std::size_t toCopy = chunkBase.back() - chunkBase[1];
+  executor.forEachChunk(n, [&](int chunk, std::size_t begin, std::size_t end) {
+    const auto base = static_cast<std::uint32_t>(chunkBase[static_cast<std::size_t>(chunk)]);
+    if (chunk > 0)
+      for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += base;
+    std::size_t from = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk) / static_cast<std::size_t>(chunks);
+    const std::size_t to = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk + 1) / static_cast<std::size_t>(chunks);
+    for (int c = 1; c < chunks && from < to; ++c) {
+      const std::size_t lo = std::max(from, chunkBase[c]), hi = std::min(to, chunkBase[c + 1]);
+      if (lo >= hi) continue;
+      std::memcpy(out.indices.data() + lo, buffers[c].data() + (lo - chunkBase[c]), (hi - lo) * sizeof(std::uint32_t));
+      from = hi;
+    }
+  });
+}
+
 }  // namespace
 
 bool neighborGatherAvailable(NeighborGather gather) {
@@ -259,27 +289,8 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
     chunkCount[static_cast<std::size_t>(chunk)] = count;
     storage.swap(home);
   });
-  std::vector<std::size_t> chunkBase(static_cast<std::size_t>(chunks) + 1, 0);
-  for (int c = 0; c < chunks; ++c) chunkBase[c + 1] = chunkBase[c] + chunkCount[c];
-  if (chunkBase.back() > 0xffffffffull) throw std::runtime_error("buildNeighborList: too many pairs");
-  out.indices.resize(chunkBase.back());
-  if (chunks == 1) return;
-  // Every thread copies an equal share of what lies in the buffers (chunks
-  // 1.., at out.indices[chunkBase[1] ..]), and fixes its own chunk's offsets.
-  const std::size_t toCopy = chunkBase.back() - chunkBase[1];
-  executor.forEachChunk(n, [&](int chunk, std::size_t begin, std::size_t end) {
-    const auto base = static_cast<std::uint32_t>(chunkBase[static_cast<std::size_t>(chunk)]);
-    if (chunk > 0)
-      for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += base;
-    std::size_t from = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk) / static_cast<std::size_t>(chunks);
-    const std::size_t to = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk + 1) / static_cast<std::size_t>(chunks);
-    for (int c = 1; c < chunks && from < to; ++c) {
-      const std::size_t lo = std::max(from, chunkBase[c]), hi = std::min(to, chunkBase[c + 1]);
-      if (lo >= hi) continue;
-      std::memcpy(out.indices.data() + lo, buffers[c].data() + (lo - chunkBase[c]), (hi - lo) * sizeof(std::uint32_t));
-      from = hi;
-    }
-  });
+  mergeChunks(chunkCount, n, executor, out);
 }
+
 
 }  // namespace sph

@@ -22,6 +22,10 @@ void UniformGrid::build(std::span<const Vec3> points, Real cellSize) {
     m_blockOccupied.clear();
     return;
   }
+  binPoints(points, fitCells(points, cellSize));
+}
+
+std::size_t UniformGrid::fitCells(std::span<const Vec3> points, Real cellSize) {
   Vec3 lower = points[0], upper = points[0];
   for (const auto& p : points) {
     lower = lower.cwiseMin(p);
@@ -36,7 +40,10 @@ void UniformGrid::build(std::span<const Vec3> points, Real cellSize) {
     cells *= static_cast<std::size_t>(m_dims[a]);
   }
   if (cells > (std::size_t(1) << 31)) throw std::runtime_error("UniformGrid: the points span too many cells");
+  return cells;
+}
 
+void UniformGrid::binPoints(std::span<const Vec3> points, std::size_t cells) {
   // Counting sort by cell: count, prefix-sum, scatter (stable).
   const std::size_t n = points.size();
   m_cellOfPoint.resize(n);

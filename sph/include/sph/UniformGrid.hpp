@@ -108,6 +108,10 @@ class UniformGrid {
   }
 
  private:
+  /// The box, origin, slack and cell counts of `points`; returns the cells.
+  std::size_t fitCells(std::span<const Vec3> points, Real cellSize);
+  /// Counting sort of `points` into the cells (stable), with their coordinates.
+  void binPoints(std::span<const Vec3> points, std::size_t cells);
   void markOccupiedBlocks(std::size_t cells);
 
   Vec3 m_origin = Vec3::Zero();

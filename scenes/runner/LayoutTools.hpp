@@ -1,0 +1,21 @@
+#pragma once
+/// Small helpers of the scenes' layout() functions.
+
+#include <stdexcept>
+#include <string>
+
+#include "Settings.hpp"
+#include "sph/Real.hpp"
+
+namespace sph::scenes {
+
+/// Throws std::invalid_argument(message) unless `condition`: a layout's
+/// one-line refusal, naming the flag.
+inline void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+/// A setting's vector in the fluid's Real.
+inline Vec3 toVec3(const Vec3d& v) { return Vec3(Real(v.x()), Real(v.y()), Real(v.z())); }
+
+}  // namespace sph::scenes
