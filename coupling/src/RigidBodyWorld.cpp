@@ -204,9 +204,9 @@ RigidBodyState RigidBodyWorld::state(std::size_t body) const {
   const btTransform& t = b.getCenterOfMassTransform();
   RigidBodyState s;
   for (int row = 0; row < 3; ++row)
-    for (int column = 0; column < 3; ++column) s.transform[std::size_t(3 * row + column)] = t.getBasis()[row][column];
+    for (int column = 0; column < 3; ++column) s.transform[std::size_t(3) * row + column] = t.getBasis()[row][column];
   for (int k = 0; k < 3; ++k) {
-    s.transform[std::size_t(9 + k)] = t.getOrigin()[k];
+    s.transform[std::size_t(9) + k] = t.getOrigin()[k];
     s.linearVelocity[std::size_t(k)] = b.getLinearVelocity()[k];
     s.angularVelocity[std::size_t(k)] = b.getAngularVelocity()[k];
   }

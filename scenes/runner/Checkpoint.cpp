@@ -38,7 +38,12 @@ std::string describeMismatch(const std::string& saved, const std::string& curren
     std::string now = "(no such flag)";
     for (const std::string& other : b)
       if (flagOf(other) == flag) now = other;
-    if (now != line) return "the checkpoint was written with " + line + ", this run has " + now;
+    if (now != line) {
+      std::string message = "the checkpoint was written with ";
+      message += line;
+      message += ", this run has ";
+      return message + now;
+    }
   }
   for (const std::string& line : b) {
     bool known = false;

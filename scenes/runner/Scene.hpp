@@ -101,7 +101,7 @@ struct SceneValidation {
 
 class Scene {
  public:
-  Scene(SceneInfo info, SceneDefaults defaults) : m_info(info), m_defaults(std::move(defaults)) {}
+  Scene(SceneInfo info, SceneDefaults defaults) : m_info(info), m_defaults(defaults) {}
   virtual ~Scene() = default;
   const SceneInfo& info() const { return m_info; }
   const SceneDefaults& defaults() const { return m_defaults; }

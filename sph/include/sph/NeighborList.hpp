@@ -29,7 +29,7 @@ namespace sph {
 template <class T>
 struct DefaultInitAllocator : std::allocator<T> {
   template <class U>
-  struct rebind {
+  struct rebind {  // NOLINT(readability-identifier-naming): the allocator interface's name
     using other = DefaultInitAllocator<U>;
   };
   DefaultInitAllocator() = default;
