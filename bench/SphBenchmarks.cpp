@@ -172,8 +172,7 @@ void addPhaseCounters(benchmark::State& state, const PhaseProfile& before, const
     state.counters[std::string(kPhaseNames[k]) + "_ms"] = (after.seconds[k] - before.seconds[k]) * 1e3 / steps;
   const double total = after.total() - before.total();
   if (total > 0)
-    state.counters["neighbor_share"] =
-        (after[Phase::NeighborSearch] - before[Phase::NeighborSearch]) / total;
+    state.counters["neighbor_share"] = (after[Phase::NeighborSearch] - before[Phase::NeighborSearch]) / total;
 }
 
 /// One WCSPH step (Simulation::step). Run with an iteration count that is a
@@ -214,8 +213,7 @@ void BM_CoupledStep(benchmark::State& state) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   addPhaseCounters(state, before, sim.profile());
   state.counters["exchange_share"] = (scene->coupling->couplingSeconds() - exchangeBefore) / wall;
-  state.counters["body_forces_share"] =
-      (sim.profile()[Phase::BoundaryForces] - before[Phase::BoundaryForces]) / wall;
+  state.counters["body_forces_share"] = (sim.profile()[Phase::BoundaryForces] - before[Phase::BoundaryForces]) / wall;
   state.counters["body_particles"] = static_cast<double>(sim.bodies().size());
   setCommonCounters(state, sim);
 }
@@ -223,10 +221,14 @@ void BM_CoupledStep(benchmark::State& state) {
 void registerAll() {
   using Fn = void (*)(benchmark::State&);
   const std::pair<const char*, Fn> passes[] = {
-      {"ZOrderPermutation", BM_ZOrderPermutation}, {"GridBuild", BM_GridBuild},
-      {"NeighborListFluid", BM_NeighborListFluid}, {"NeighborListBoundary", BM_NeighborListBoundary},
-      {"UpdateNeighbors", BM_UpdateNeighbors},     {"Density", BM_Density},
-      {"Pressure", BM_Pressure},                   {"Forces", BM_Forces},
+      {"ZOrderPermutation", BM_ZOrderPermutation},
+      {"GridBuild", BM_GridBuild},
+      {"NeighborListFluid", BM_NeighborListFluid},
+      {"NeighborListBoundary", BM_NeighborListBoundary},
+      {"UpdateNeighbors", BM_UpdateNeighbors},
+      {"Density", BM_Density},
+      {"Pressure", BM_Pressure},
+      {"Forces", BM_Forces},
   };
   for (const int size : {10000, 100000})
     for (const auto& [name, fn] : passes)

@@ -45,6 +45,10 @@ sph_test_suite(stress_tests stability
   stability/StressTests.cpp
 )
 
+# Every C++ source is formatted by .clang-format (tools/dev format).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+set_tests_properties(format_check PROPERTIES LABELS unit)
+
 # The fluid core must never depend on Bullet or VTK.
 add_test(NAME sph_core_has_no_bullet_or_vtk
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/sph -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsolation.cmake)

@@ -153,7 +153,8 @@ std::vector<Vec3> sampleBodySurface(const Shape& shape, Real dx) {
   return std::visit(
       [&](const auto& s) -> std::vector<Vec3> {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, BoxShape>) return sampleBoxSurface(Aabb{-Real(0.5) * s.size, Real(0.5) * s.size}, dx);
+        if constexpr (std::is_same_v<S, BoxShape>)
+          return sampleBoxSurface(Aabb{-Real(0.5) * s.size, Real(0.5) * s.size}, dx);
         if constexpr (std::is_same_v<S, SphereShape>) return sphereSurface(s.radius, dx);
         if constexpr (std::is_same_v<S, CylinderShape>) return cylinderSurface(s.radius, s.height, dx);
         if constexpr (std::is_same_v<S, ConvexHullShape>) return hullSurface(s, dx);

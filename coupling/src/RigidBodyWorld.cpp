@@ -32,11 +32,11 @@ bool shapeContains(const Shape& shape, const Vec3& local, Real margin) {
           return (local.cwiseAbs().array() <= (Real(0.5) * s.size).array() + margin).all();
         if constexpr (std::is_same_v<S, SphereShape>) return local.norm() <= s.radius + margin;
         if constexpr (std::is_same_v<S, CylinderShape>)
-          return std::abs(local.z()) <= Real(0.5) * s.height + margin &&
-                 local.head<2>().norm() <= s.radius + margin;
+          return std::abs(local.z()) <= Real(0.5) * s.height + margin && local.head<2>().norm() <= s.radius + margin;
         if constexpr (std::is_same_v<S, ConvexHullShape>)
-          return std::all_of(s.planes.begin(), s.planes.end(),
-                             [&](const auto& plane) { return plane.template head<3>().dot(local) <= plane.w() + margin; });
+          return std::all_of(s.planes.begin(), s.planes.end(), [&](const auto& plane) {
+            return plane.template head<3>().dot(local) <= plane.w() + margin;
+          });
       },
       shape);
 }
@@ -131,8 +131,8 @@ std::size_t RigidBodyWorld::addBody(const RigidBodyDef& def) {
   if (!(def.density > 0) && !(def.mass > 0)) throw std::invalid_argument("a body needs a positive density or mass");
   if (!(def.contactMargin >= 0)) throw std::invalid_argument("a body's contact margin must not be negative");
   auto shape = makeShape(def.shape, def.contactMargin);
-  const btScalar mass = def.dynamic ? btScalar(def.mass > 0 ? double(def.mass) : def.density * shapeVolume(def.shape))
-                                    : btScalar(0);
+  const btScalar mass =
+      def.dynamic ? btScalar(def.mass > 0 ? double(def.mass) : def.density * shapeVolume(def.shape)) : btScalar(0);
   btVector3 inertia(0, 0, 0);
   if (mass > 0) {
     if (const auto* hull = std::get_if<ConvexHullShape>(&def.shape))  // exact, principal axes
@@ -188,9 +188,7 @@ double RigidBodyWorld::mass(std::size_t body) const {
   return inverse > 0 ? 1.0 / double(inverse) : 0.0;
 }
 
-Vec3 RigidBodyWorld::position(std::size_t body) const {
-  return fromBullet(m_bodies[body]->getCenterOfMassPosition());
-}
+Vec3 RigidBodyWorld::position(std::size_t body) const { return fromBullet(m_bodies[body]->getCenterOfMassPosition()); }
 Eigen::Quaternion<Real> RigidBodyWorld::orientation(std::size_t body) const {
   return fromBullet(m_bodies[body]->getOrientation());
 }

@@ -11,7 +11,8 @@ TriangleMesh boxMesh(const Vec3& size) {
   for (int k = 0; k < 8; ++k)  // corner k has x, y, z signs from its bits 0, 1, 2
     mesh.vertices.emplace_back(Real(k & 1 ? 0.5 : -0.5) * size.x(), Real(k & 2 ? 0.5 : -0.5) * size.y(),
                                Real(k & 4 ? 0.5 : -0.5) * size.z());
-  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {  // outward, counter-clockwise
     mesh.triangles.push_back({q[0], q[1], q[2]});
     mesh.triangles.push_back({q[0], q[2], q[3]});

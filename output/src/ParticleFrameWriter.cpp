@@ -10,7 +10,6 @@
 #include <vtkPolyData.h>
 #include <vtkTypeUInt32Array.h>
 
-
 namespace sph::output {
 
 namespace {

@@ -67,8 +67,9 @@ SceneLayout DamBreakOnObstacleScene::layout(const RunSettings& run) {
   m_obstacle = Aabb{Vec3(centre.x() - half.x(), centre.y() - half.y(), 0),
                     Vec3(centre.x() + half.x(), centre.y() + half.y(), size.z())};
   m_hasObstacle = (size.array() > 0).all();
-  require(!m_hasObstacle || ((m_obstacle.lower.array() >= 0).all() && (m_obstacle.upper.array() <= tankSize.array()).all()),
-          "--obstacle-center/--obstacle-size: the obstacle must lie inside the tank");
+  require(
+      !m_hasObstacle || ((m_obstacle.lower.array() >= 0).all() && (m_obstacle.upper.array() <= tankSize.array()).all()),
+      "--obstacle-center/--obstacle-size: the obstacle must lie inside the tank");
   const bool dynamic = obstacle == "dynamic";
   require(!dynamic || obstacleDensity <= 20000, "--obstacle-density must lie in (0, 20000] kg/m^3");
   require(!dynamic || m_hasObstacle, "--obstacle dynamic needs an obstacle (--obstacle-size > 0)");

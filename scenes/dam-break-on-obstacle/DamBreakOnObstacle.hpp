@@ -30,14 +30,14 @@ struct ProbePoint {
 
 class DamBreakOnObstacleScene final : public Scene {
  public:
-  Vec3d tank{3.22, 1.0, 1.0};              ///< --tank, inner size [m]
-  Vec3d column{1.228, 1.0, 0.55};          ///< --column, against the far end wall [m]
+  Vec3d tank{3.22, 1.0, 1.0};               ///< --tank, inner size [m]
+  Vec3d column{1.228, 1.0, 0.55};           ///< --column, against the far end wall [m]
   Vec3d obstacleSize{0.161, 0.403, 0.161};  ///< --obstacle-size [m] (0 0 0: none)
-  Vec2d obstacleCentre{0.744, 0.4965};     ///< --obstacle-center x, y [m]; it stands on the floor
-  double wetBed = 0;                       ///< --wet-bed, water on the rest of the floor [m]
-  std::string obstacle = "static";         ///< --obstacle static|dynamic
-  double obstacleDensity = 800;            ///< --obstacle-density [kg/m^3] (dynamic)
-  std::string probeFile;                   ///< --probes FILE, replacing H1-H4, P1-P8
+  Vec2d obstacleCentre{0.744, 0.4965};      ///< --obstacle-center x, y [m]; it stands on the floor
+  double wetBed = 0;                        ///< --wet-bed, water on the rest of the floor [m]
+  std::string obstacle = "static";          ///< --obstacle static|dynamic
+  double obstacleDensity = 800;             ///< --obstacle-density [kg/m^3] (dynamic)
+  std::string probeFile;                    ///< --probes FILE, replacing H1-H4, P1-P8
 
   DamBreakOnObstacleScene();
   void declare(SettingVisitor& v) override;

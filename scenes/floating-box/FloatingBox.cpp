@@ -32,7 +32,9 @@ void FloatingBoxScene::declare(SettingVisitor& v) {
   v.number(boxDensity, {"--box-density", "kg/m^3", "box density, (0, 20000]"}, kPositive);
   v.number(boxZ, {"--box-z", "m", "height of the box centre above the floor at the start (default: on the surface)"},
            kPositive);
-  v.vector(boxVelocity, {"--box-velocity", "m/s", "initial velocity of every box VX VY VZ, |v| <= 30 (the speed of sound is chosen for it)"},
+  v.vector(boxVelocity,
+           {"--box-velocity", "m/s",
+            "initial velocity of every box VX VY VZ, |v| <= 30 (the speed of sound is chosen for it)"},
            kAnyNumber);
   v.number(tiltDegrees, {"--tilt", "deg", "initial rotation about the x axis, [-90, 90]"}, closedRange(-90, 90));
   v.integer(boxes, {"--boxes", "", "number of boxes, side by side along x, [1, 64]"}, 1, 64);
@@ -53,7 +55,8 @@ std::vector<Vec3> FloatingBoxScene::centresAt(Real dx) const {
     require(gap >= dx, "--boxes/--box-size: the boxes would start closer than dx (" + std::to_string(gap) +
                            " m) to each other or to the walls; use fewer or narrower boxes, or a longer --tank");
     for (int k = 0; k < boxes; ++k)
-      centres.push_back(Vec3(gap + (gap + size.x()) * Real(k) + Real(0.5) * size.x(), Real(0.5) * tankSize.y(), centreZ));
+      centres.push_back(
+          Vec3(gap + (gap + size.x()) * Real(k) + Real(0.5) * size.x(), Real(0.5) * tankSize.y(), centreZ));
     return centres;
   }
   require(boxCentres.size() <= 64, "--box-center: at most 64 boxes");
@@ -129,7 +132,8 @@ double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) c
   const Vec3 c = world.position(box);
   double lowest = 1e30;
   for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 local(corner & 1 ? half.x() : -half.x(), corner & 2 ? half.y() : -half.y(), corner & 4 ? half.z() : -half.z());
+    const Vec3 local(corner & 1 ? half.x() : -half.x(), corner & 2 ? half.y() : -half.y(),
+                     corner & 4 ? half.z() : -half.z());
     lowest = std::min(lowest, double((c + q * local).z()));
   }
   return waterLevel(instance) - lowest;

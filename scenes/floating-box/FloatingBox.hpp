@@ -16,19 +16,19 @@ inline constexpr double kMaxBoxSpeed = 30;
 
 class FloatingBoxScene final : public Scene {
  public:
-  Vec3d tank{1, 1, 1};              ///< --tank, inner size [m]
-  double waterDepth = 0.5;          ///< --water-depth [m]
-  Vec3d boxSize{0.4, 0.4, 0.1};     ///< --box-size [m]
-  double boxDensity = 500;          ///< --box-density [kg/m^3]
-  std::optional<double> boxZ;       ///< --box-z: centre height at the start [m]; default resting on the surface
-  Vec3d boxVelocity{0, 0, 0};       ///< --box-velocity [m/s]
-  double tiltDegrees = 0;           ///< --tilt about x [deg]
-  int boxes = 1;                    ///< --boxes, side by side along x
+  Vec3d tank{1, 1, 1};           ///< --tank, inner size [m]
+  double waterDepth = 0.5;       ///< --water-depth [m]
+  Vec3d boxSize{0.4, 0.4, 0.1};  ///< --box-size [m]
+  double boxDensity = 500;       ///< --box-density [kg/m^3]
+  std::optional<double> boxZ;    ///< --box-z: centre height at the start [m]; default resting on the surface
+  Vec3d boxVelocity{0, 0, 0};    ///< --box-velocity [m/s]
+  double tiltDegrees = 0;        ///< --tilt about x [deg]
+  int boxes = 1;                 ///< --boxes, side by side along x
   /// --box-center, repeatable: explicit centres (stacks, several heights);
   /// replaces --boxes and --box-z. Each box must lie dx inside the tank and
   /// dx apart from the others.
   std::vector<Vec3d> boxCentres;
-  bool hold = false;                ///< --hold: the boxes stay in place (a load measurement)
+  bool hold = false;  ///< --hold: the boxes stay in place (a load measurement)
   /// Not a flag: scales the CFL and force time-step factors (tests sweep dt with it).
   double timeStepScale = 1;
 

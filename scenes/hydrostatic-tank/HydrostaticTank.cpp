@@ -42,7 +42,7 @@ SceneLayout HydrostaticTankScene::layout(const RunSettings& run) {
   layout.fluid = sampleFluidBlock(Aabb{Vec3::Zero(), Vec3(side, side, depthOfWater)}, dx);
   layout.walls.addObject(sampleTankWalls(m_inner, dx));
   layout.height = depthOfWater;
-  layout.wallViscosity = -1;    // the fluid's: still water, the walls damp it too
+  layout.wallViscosity = -1;     // the fluid's: still water, the walls damp it too
   layout.headroom = tankHeight;  // a still tank's particle never flies higher
   layout.openTop = false;
   // The cubic spline starts at the lattice density; Wendland C2 and poly6
@@ -100,15 +100,15 @@ HydrostaticSample HydrostaticTankScene::measure(const SceneInstance& instance) c
 
 ProbeSet HydrostaticTankScene::probes(const SceneInstance& instance) const {
   ProbeSet probes;
-  probes.columns = {"floor_pressure", "fluid_pressure_at_floor", "pressure_gradient", "mean_density_error",
-                    "max_density_error", "kinetic_energy", "particles_outside"};
+  probes.columns = {"floor_pressure",    "fluid_pressure_at_floor", "pressure_gradient", "mean_density_error",
+                    "max_density_error", "kinetic_energy",          "particles_outside"};
   probes.interval = probeInterval;
   probes.needsBoundaryForces = true;
   probes.sample = [this, &instance](const FluidSampler&) {
     const HydrostaticSample s = measure(instance);
-    return std::vector<double>{s.floorPressure,     s.fluidPressureAtFloor, s.pressureGradient,
-                               s.densityError.mean, s.densityError.max,     s.kineticEnergy,
-                               double(s.particlesOutsideTank)};
+    return std::vector<double>{
+        s.floorPressure, s.fluidPressureAtFloor,        s.pressureGradient, s.densityError.mean, s.densityError.max,
+        s.kineticEnergy, double(s.particlesOutsideTank)};
   };
   return probes;
 }
@@ -124,7 +124,8 @@ HydrostaticRun HydrostaticTankScene::summarize(const SceneInstance& instance, co
   std::size_t averaged = 0;
   auto& m = run.mean;
   for (const auto& row : report.probeRows) {
-    const HydrostaticSample s{row[0], row[1], row[2], row[3], {row[4], row[5]}, row[6], static_cast<std::size_t>(row[7])};
+    const HydrostaticSample s{
+        row[0], row[1], row[2], row[3], {row[4], row[5]}, row[6], static_cast<std::size_t>(row[7])};
     run.samples.push_back(s);
     run.maxKineticEnergy = std::max(run.maxKineticEnergy, s.kineticEnergy);
     if (s.time < endTime - averagingWindow) continue;
@@ -169,12 +170,15 @@ SceneValidation HydrostaticTankScene::validate(const SceneInstance& instance, co
             {"final_kinetic_energy", last.kineticEnergy},
             {"water_depth", m_depth}};
   char text[3][200];
-  std::snprintf(text[0], sizeof(text[0]), "floor load (mean of the last %.2f s): %.2f Pa vs rho0 g H %.2f Pa: error %+.2f %%",
-                m_averagingWindow, run.mean.floorPressure, expected, 100 * (run.mean.floorPressure / expected - 1));
-  std::snprintf(text[1], sizeof(text[1]), "fluid pressure extrapolated to the floor: %.2f Pa (error %+.2f %%), gradient %.1f Pa/m vs %.1f Pa/m",
+  std::snprintf(text[0], sizeof(text[0]),
+                "floor load (mean of the last %.2f s): %.2f Pa vs rho0 g H %.2f Pa: error %+.2f %%", m_averagingWindow,
+                run.mean.floorPressure, expected, 100 * (run.mean.floorPressure / expected - 1));
+  std::snprintf(text[1], sizeof(text[1]),
+                "fluid pressure extrapolated to the floor: %.2f Pa (error %+.2f %%), gradient %.1f Pa/m vs %.1f Pa/m",
                 run.mean.fluidPressureAtFloor, 100 * (run.mean.fluidPressureAtFloor / expected - 1),
                 run.mean.pressureGradient, -expected / m_depth);
-  std::snprintf(text[2], sizeof(text[2]), "density error at the end: mean %.4f %%, max %.4f %% (bound 1.5 g H / c0^2 = %.4f %%)",
+  std::snprintf(text[2], sizeof(text[2]),
+                "density error at the end: mean %.4f %%, max %.4f %% (bound 1.5 g H / c0^2 = %.4f %%)",
                 100 * last.densityError.mean, 100 * last.densityError.max, 100 * bound);
   v.lines = {text[0], text[1], text[2]};
   return v;

@@ -39,8 +39,8 @@ struct HydrostaticRun {
 
 class HydrostaticTankScene final : public Scene {
  public:
-  double depth = 0.4;   ///< --depth [m], rounded to whole layers of dx
-  double width = 0.4;   ///< --width [m], inner side of the square floor
+  double depth = 0.4;           ///< --depth [m], rounded to whole layers of dx
+  double width = 0.4;           ///< --width [m], inner side of the square floor
   double probeInterval = 0.01;  ///< [s]
 
   HydrostaticTankScene();

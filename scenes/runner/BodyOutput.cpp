@@ -36,7 +36,8 @@ void BodyOutput::writeFrame(std::size_t frame, double time, const std::vector<Bo
   if (!m_series) return;
   std::vector<output::PosedMesh> posed;
   for (std::size_t b = 0; b < bodies.size() && b < m_meshes.size(); ++b)
-    posed.push_back({&m_meshes[b], bodies[b].position, bodies[b].orientation, bodies[b].linearVelocity, bodies[b].force});
+    posed.push_back(
+        {&m_meshes[b], bodies[b].position, bodies[b].orientation, bodies[b].linearVelocity, bodies[b].force});
   const std::string name = output::frameFileName("bodies", frame);
   output::writeBodiesVtp(m_folder / name, posed);
   m_series->add(time, name);
@@ -66,7 +67,8 @@ void BodyOutput::restore(CheckpointReader& in, const std::filesystem::path& from
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(in.get<std::uint64_t>()));
   for (auto& row : rows) {
     row = in.getVector<double>();
-    if (row.size() != m_table->columns().size()) throw CheckpointError("the checkpoint's bodies.csv rows do not match this scene's");
+    if (row.size() != m_table->columns().size())
+      throw CheckpointError("the checkpoint's bodies.csv rows do not match this scene's");
   }
   m_table->restore(std::move(rows));
   std::vector<std::pair<double, std::string>> frames(static_cast<std::size_t>(in.get<std::uint64_t>()));
@@ -96,7 +98,8 @@ std::vector<BodySnapshot> snapshotsOf(const coupling::RigidBodyWorld& world, con
 
 std::vector<TriangleMesh> meshesOf(const coupling::RigidBodyWorld& world) {
   std::vector<TriangleMesh> meshes;
-  for (std::size_t b = 0; b < world.bodyCount(); ++b) meshes.push_back(coupling::shapeSurfaceMesh(world.definition(b).shape));
+  for (std::size_t b = 0; b < world.bodyCount(); ++b)
+    meshes.push_back(coupling::shapeSurfaceMesh(world.definition(b).shape));
   return meshes;
 }
 

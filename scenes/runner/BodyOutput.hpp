@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "sph/boundary/DynamicBoundary.hpp"
 #include "sph/TriangleMesh.hpp"
+#include "sph/boundary/DynamicBoundary.hpp"
 #include "sph/coupling/RigidBodyWorld.hpp"
 #include "sph/output/CsvTable.hpp"
 #include "sph/output/PvdSeries.hpp"

@@ -18,7 +18,8 @@ std::vector<std::string_view> solverChoices() {
 
 std::string solverHelp() {
   std::string help = "pressure solver:";
-  for (const SolverEntry& entry : solverRegistry()) help += " " + std::string(entry.name) + ", " + std::string(entry.help) + ";";
+  for (const SolverEntry& entry : solverRegistry())
+    help += " " + std::string(entry.name) + ", " + std::string(entry.help) + ";";
   return help + " classic = wcsph with --eos linear (the seed's EOS)";
 }
 
@@ -35,29 +36,68 @@ void RunSettings::declare(SettingVisitor& v) {
   static const std::string solverText = solverHelp();
   v.number(particleSpacing, {"--dx", "m", "particle spacing"}, kPositive);
   v.choice(solver, {"--solver", "", solverText}, solvers);
-  v.choice(eos, {"--eos", "", "equation of state of wcsph: tait (p = B ((rho/rho0)^7 - 1)) or linear (p = k (rho - rho0), the seed's classic)"}, kEosChoices);
-  v.choice(kernel, {"--kernel", "", "kernel: cubic spline, Wendland C2 or muller (poly6 density, spiky gradient)"}, kKernelChoices);
-  v.choice(pressureForce, {"--pressure-force", "", "wcsph's pressure force: monaghan1992 (symmetric, consistent) or muller2003 (the seed's (p_i + p_j) / 2 form: twice the hydrostatic pressure in still water)"}, kPressureForceChoices);
-  v.number(targetDensityError, {"--target-density-error", "", "density error the automatic parameters aim at: WCSPH's speed of sound c0 = max(U, sqrt(g H)) / sqrt(target), the linear stiffness k = c0^2, DFSPH's tolerance min(0.01 %, target / 100)"}, Range{0, 0.2, true, false});
+  v.choice(eos,
+           {"--eos", "",
+            "equation of state of wcsph: tait (p = B ((rho/rho0)^7 - 1)) or linear (p = k (rho - rho0), the seed's "
+            "classic)"},
+           kEosChoices);
+  v.choice(kernel, {"--kernel", "", "kernel: cubic spline, Wendland C2 or muller (poly6 density, spiky gradient)"},
+           kKernelChoices);
+  v.choice(pressureForce,
+           {"--pressure-force", "",
+            "wcsph's pressure force: monaghan1992 (symmetric, consistent) or muller2003 (the seed's (p_i + p_j) / 2 "
+            "form: twice the hydrostatic pressure in still water)"},
+           kPressureForceChoices);
+  v.number(targetDensityError,
+           {"--target-density-error", "",
+            "density error the automatic parameters aim at: WCSPH's speed of sound c0 = max(U, sqrt(g H)) / "
+            "sqrt(target), the linear stiffness k = c0^2, DFSPH's tolerance min(0.01 %, target / 100)"},
+           Range{0, 0.2, true, false});
   v.number(soundSpeed, {"--sound-speed", "m/s", "speed of sound c0 (wcsph); default from the target"}, kPositive);
   v.number(stiffness, {"--stiffness", "m^2/s^2", "linear EOS stiffness k (--eos linear); default c0^2"}, kPositive);
-  v.number(cfl, {"--cfl", "", "CFL factor of the time step, (0, 1]; default 0.4 (stable: 0.4 wcsph, 0.6 dfsph)"}, Range{0, 1, true, false});
-  v.number(viscosity, {"--viscosity", "m^2/s", "kinematic viscosity nu; default alpha h c0 / 10 (see --alpha)"}, kNonNegative);
-  v.number(alpha, {"--alpha", "", "artificial viscosity alpha: nu = alpha h c0 / 10; default the scene's"}, kNonNegative);
-  v.number(densityTolerance, {"--density-tolerance", "", "dfsph: mean density error to reach, (0, 0.1]; default min(1e-4, target / 100)"}, Range{0, 0.1, true, false});
-  v.number(divergenceTolerance, {"--divergence-tolerance", "", "dfsph: mean divergence error to reach, (0, 0.1]; default 10 x the density tolerance"}, Range{0, 0.1, true, false});
-  v.choice(wallFriction, {"--wall-friction", "", "shear of the static walls: law-of-the-wall (a smooth floor's friction on water, Spalding's law at the first particle layer) or free-slip"}, kWallFrictionChoices);
+  v.number(cfl, {"--cfl", "", "CFL factor of the time step, (0, 1]; default 0.4 (stable: 0.4 wcsph, 0.6 dfsph)"},
+           Range{0, 1, true, false});
+  v.number(viscosity, {"--viscosity", "m^2/s", "kinematic viscosity nu; default alpha h c0 / 10 (see --alpha)"},
+           kNonNegative);
+  v.number(alpha, {"--alpha", "", "artificial viscosity alpha: nu = alpha h c0 / 10; default the scene's"},
+           kNonNegative);
+  v.number(densityTolerance,
+           {"--density-tolerance", "", "dfsph: mean density error to reach, (0, 0.1]; default min(1e-4, target / 100)"},
+           Range{0, 0.1, true, false});
+  v.number(divergenceTolerance,
+           {"--divergence-tolerance", "",
+            "dfsph: mean divergence error to reach, (0, 0.1]; default 10 x the density tolerance"},
+           Range{0, 0.1, true, false});
+  v.choice(wallFriction,
+           {"--wall-friction", "",
+            "shear of the static walls: law-of-the-wall (a smooth floor's friction on water, Spalding's law at the "
+            "first particle layer) or free-slip"},
+           kWallFrictionChoices);
   v.number(endTime, {"--end-time", "s", "simulated time", K::Run}, kPositive);
   v.number(fps, {"--fps", "", "frames written per simulated second", K::Run}, kPositive);
   v.text(outputFolder, {"--out", "", "output folder (default results/<scene>)", K::Run}, "DIR");
   v.flag(noOutput, {"--no-output", "", "write nothing but the summary lines", K::Run});
   v.flag(writeBoundary, {"--write-boundary", "", "also write the boundary particles (boundary.vtp)", K::Run});
   v.integer(threads, {"--threads", "", "OpenMP threads, 0 = all cores", K::Run}, 0, 1024);
-  v.count(maxSteps, {"--max-steps", "", "stop after this many steps, counting those before a checkpoint (0: no limit)", K::Run});
-  v.number(bodyRate, {"--body-rate", "", "rows of bodies.csv per simulated second (default: one per frame)", K::Run}, kPositive);
-  v.number(checkpointEvery, {"--checkpoint-every", "s", "write <out>/checkpoint.bin, the full state (latest only, atomically), every SECONDS of simulated time; continue with --resume", K::Run}, kPositive);
-  v.text(resumeFolder, {"--resume", "", "continue the run whose checkpoint.bin is in DIR, writing into DIR (or --out): same scene and physics flags", K::Run}, "DIR");
-  v.flag(stateDigest, {"--state-digest", "", "print a 64-bit digest of the final state (fluid by particle id, bodies, probe rows): two builds that print the same digest computed the same results bit for bit", K::Run});
+  v.count(maxSteps,
+          {"--max-steps", "", "stop after this many steps, counting those before a checkpoint (0: no limit)", K::Run});
+  v.number(bodyRate, {"--body-rate", "", "rows of bodies.csv per simulated second (default: one per frame)", K::Run},
+           kPositive);
+  v.number(checkpointEvery,
+           {"--checkpoint-every", "s",
+            "write <out>/checkpoint.bin, the full state (latest only, atomically), every SECONDS of simulated time; "
+            "continue with --resume",
+            K::Run},
+           kPositive);
+  v.text(resumeFolder,
+         {"--resume", "",
+          "continue the run whose checkpoint.bin is in DIR, writing into DIR (or --out): same scene and physics flags",
+          K::Run},
+         "DIR");
+  v.flag(stateDigest, {"--state-digest", "",
+                       "print a 64-bit digest of the final state (fluid by particle id, bodies, probe rows): two "
+                       "builds that print the same digest computed the same results bit for bit",
+                       K::Run});
 }
 
 ParameterOverrides RunSettings::overrides() const {

@@ -24,32 +24,32 @@ namespace sph::scenes {
 
 struct RunSettings {
   // physics
-  double particleSpacing = 0.02;        ///< --dx [m]
-  std::string solver = "wcsph";         ///< --solver, a name of the solver registry (or the alias classic)
-  std::string eos = "tait";             ///< --eos tait|linear (the weakly compressible solver's; classic = linear)
-  std::string kernel = "cubic";         ///< --kernel cubic|wendland|muller
-  std::string pressureForce = "monaghan1992";  ///< --pressure-force monaghan1992|muller2003 (wcsph)
-  double targetDensityError = 0.01;     ///< --target-density-error, (0, 0.2]
-  std::optional<double> soundSpeed;     ///< --sound-speed [m/s]
-  std::optional<double> stiffness;      ///< --stiffness [m^2/s^2] (linear EOS)
-  std::optional<double> cfl;            ///< --cfl, (0, 1]
-  std::optional<double> viscosity;      ///< --viscosity [m^2/s]
-  std::optional<double> alpha;          ///< --alpha; default the scene's
-  std::optional<double> densityTolerance;     ///< --density-tolerance (iterative solvers)
-  std::optional<double> divergenceTolerance;  ///< --divergence-tolerance (DFSPH)
+  double particleSpacing = 0.02;  ///< --dx [m]
+  std::string solver = "wcsph";   ///< --solver, a name of the solver registry (or the alias classic)
+  std::string eos = "tait";       ///< --eos tait|linear (the weakly compressible solver's; classic = linear)
+  std::string kernel = "cubic";   ///< --kernel cubic|wendland|muller
+  std::string pressureForce = "monaghan1992";    ///< --pressure-force monaghan1992|muller2003 (wcsph)
+  double targetDensityError = 0.01;              ///< --target-density-error, (0, 0.2]
+  std::optional<double> soundSpeed;              ///< --sound-speed [m/s]
+  std::optional<double> stiffness;               ///< --stiffness [m^2/s^2] (linear EOS)
+  std::optional<double> cfl;                     ///< --cfl, (0, 1]
+  std::optional<double> viscosity;               ///< --viscosity [m^2/s]
+  std::optional<double> alpha;                   ///< --alpha; default the scene's
+  std::optional<double> densityTolerance;        ///< --density-tolerance (iterative solvers)
+  std::optional<double> divergenceTolerance;     ///< --divergence-tolerance (DFSPH)
   std::string wallFriction = "law-of-the-wall";  ///< --wall-friction law-of-the-wall|free-slip
   // run control
-  double endTime = 1;                   ///< --end-time [s]
-  double fps = 50;                      ///< --fps, frames per simulated second
-  std::string outputFolder;             ///< --out, default results/<scene>
-  bool noOutput = false;                ///< --no-output
-  bool writeBoundary = false;           ///< --write-boundary
-  int threads = 0;                      ///< --threads, 0 = all cores
-  std::uint64_t maxSteps = 0;           ///< --max-steps, 0 = no limit
-  std::optional<double> bodyRate;       ///< --body-rate, rows of bodies.csv per simulated second
-  double checkpointEvery = 0;           ///< --checkpoint-every [simulated s], 0 = none
-  std::string resumeFolder;             ///< --resume DIR
-  bool stateDigest = false;             ///< --state-digest
+  double endTime = 1;              ///< --end-time [s]
+  double fps = 50;                 ///< --fps, frames per simulated second
+  std::string outputFolder;        ///< --out, default results/<scene>
+  bool noOutput = false;           ///< --no-output
+  bool writeBoundary = false;      ///< --write-boundary
+  int threads = 0;                 ///< --threads, 0 = all cores
+  std::uint64_t maxSteps = 0;      ///< --max-steps, 0 = no limit
+  std::optional<double> bodyRate;  ///< --body-rate, rows of bodies.csv per simulated second
+  double checkpointEvery = 0;      ///< --checkpoint-every [simulated s], 0 = none
+  std::string resumeFolder;        ///< --resume DIR
+  bool stateDigest = false;        ///< --state-digest
 
   void declare(SettingVisitor& v);
 

@@ -131,7 +131,8 @@ nlohmann::json runSummary(const std::string& scene, const SceneInstance& instanc
 
 void printStart(const std::string& scene, const SceneInstance& instance) {
   const Simulation& sim = instance.simulation();
-  std::printf("%s: %zu fluid particles, %zu boundary particles", scene.c_str(), sim.fluidCount(), sim.boundary().size());
+  std::printf("%s: %zu fluid particles, %zu boundary particles", scene.c_str(), sim.fluidCount(),
+              sim.boundary().size());
   if (instance.world())
     std::printf(", %zu particles on %zu bod%s", sim.bodies().size(), instance.world()->bodyCount(),
                 instance.world()->bodyCount() == 1 ? "y" : "ies");

@@ -62,9 +62,9 @@ struct MeasuredObstacle {
 
 /// What a scene builds at the run's particle spacing.
 struct SceneLayout {
-  Aabb tank;                  ///< the container's inner box [m]
-  std::vector<Vec3> fluid;    ///< fluid particles at rest
-  StaticBoundary walls;       ///< static walls and obstacles, sampled
+  Aabb tank;                ///< the container's inner box [m]
+  std::vector<Vec3> fluid;  ///< fluid particles at rest
+  StaticBoundary walls;     ///< static walls and obstacles, sampled
   std::vector<MeasuredObstacle> obstacles;
   /// Bullet bodies; with any, the tank's walls become static Bullet boxes
   /// too, and fluid inside or within dx/2 of a body is removed.

@@ -27,11 +27,11 @@ int parseSettings(Scene& scene, RunSettings& run, int argc, char** argv) {
   scene.declare(binder);
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
   binder.finish();
-  const std::string problem = checkRunSettings(run, [&](std::string_view flag) {
-    return app.count(std::string(flag)) > 0;
-  });
+  const std::string problem =
+      checkRunSettings(run, [&](std::string_view flag) { return app.count(std::string(flag)) > 0; });
   if (!problem.empty()) return reportBadInput(name, problem);
-  if (const std::string note = run.aliasNote(); !note.empty()) std::fprintf(stderr, "%s: %s\n", name.c_str(), note.c_str());
+  if (const std::string note = run.aliasNote(); !note.empty())
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), note.c_str());
   return -1;
 }
 

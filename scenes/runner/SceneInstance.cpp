@@ -23,8 +23,8 @@ ParameterChoice chooseFor(const SceneLayout& layout, const Scene& scene, const R
   scales.height = layout.height;
   scales.speed = layout.speed;
   scales.targetDensityError = Real(run.targetDensityError);
-  ParameterChoice choice = chooseParameters(scales, run.eosChoice(), run.solverName(), run.overrides(), base,
-                                            Real(scene.defaultAlpha(run)));
+  ParameterChoice choice =
+      chooseParameters(scales, run.eosChoice(), run.solverName(), run.overrides(), base, Real(scene.defaultAlpha(run)));
   TimeStepLimits& limits = choice.parameters.timeStep;
   const Real scale = layout.timeStepScale;
   if (!(scale > 0 && scale * limits.cfl <= 1 && scale * limits.force <= 1))

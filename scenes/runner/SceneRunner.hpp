@@ -42,7 +42,7 @@ class CheckpointReader;
 struct SceneReport {
   std::optional<GuardViolation> failure;
   double wallSeconds = 0;
-  double outputSeconds = 0;  ///< writing frames, probes, body rows and checkpoints
+  double outputSeconds = 0;    ///< writing frames, probes, body rows and checkpoints
   std::uint64_t stepsRun = 0;  ///< by this process (a resumed run's part only)
   std::size_t frames = 0;
   DensityErrorStats worstDensityError;  ///< max over samples of the mean and of the max

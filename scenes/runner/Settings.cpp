@@ -80,8 +80,10 @@ void CommandLineBinder::text(std::string& value, const Setting& s, std::string_v
 
 void CommandLineBinder::vector(Vec3d& value, const Setting& s, Range range) {
   auto& buffer = m_buffers.emplace_back(std::vector<double>{value.x(), value.y(), value.z()});
-  CLI::Option* option =
-      m_app.add_option(std::string(s.flag), buffer, withUnit(s))->expected(3)->check(numberIn(range))->capture_default_str();
+  CLI::Option* option = m_app.add_option(std::string(s.flag), buffer, withUnit(s))
+                            ->expected(3)
+                            ->check(numberIn(range))
+                            ->capture_default_str();
   m_copies.push_back([option, &buffer, &value] {
     if (option->count() > 0) value = Vec3d(buffer[0], buffer[1], buffer[2]);
   });
@@ -89,8 +91,10 @@ void CommandLineBinder::vector(Vec3d& value, const Setting& s, Range range) {
 
 void CommandLineBinder::vector(Vec2d& value, const Setting& s, Range range) {
   auto& buffer = m_buffers.emplace_back(std::vector<double>{value.x(), value.y()});
-  CLI::Option* option =
-      m_app.add_option(std::string(s.flag), buffer, withUnit(s))->expected(2)->check(numberIn(range))->capture_default_str();
+  CLI::Option* option = m_app.add_option(std::string(s.flag), buffer, withUnit(s))
+                            ->expected(2)
+                            ->check(numberIn(range))
+                            ->capture_default_str();
   m_copies.push_back([option, &buffer, &value] {
     if (option->count() > 0) value = Vec2d(buffer[0], buffer[1]);
   });

@@ -48,9 +48,7 @@ struct Range {
   double low = -std::numeric_limits<double>::infinity();
   double high = std::numeric_limits<double>::infinity();
   bool lowOpen = false, highOpen = false;
-  bool contains(double x) const {
-    return (lowOpen ? x > low : x >= low) && (highOpen ? x < high : x <= high);
-  }
+  bool contains(double x) const { return (lowOpen ? x > low : x >= low) && (highOpen ? x < high : x <= high); }
   std::string describe() const;
 };
 inline constexpr Range kPositive{0, std::numeric_limits<double>::infinity(), true, false};
@@ -77,7 +75,9 @@ class SettingVisitor {
 
 /// Anything with declare(SettingVisitor&).
 template <class T>
-concept Declared = requires(T t, SettingVisitor& v) { t.declare(v); };
+concept Declared = requires(T t, SettingVisitor& v) {
+  t.declare(v);
+};
 
 /// Binds declarations to CLI11 options. Lives as long as the App parses.
 class CommandLineBinder final : public SettingVisitor {
@@ -150,7 +150,9 @@ class RecordWriter final : public SettingVisitor {
   void count(std::uint64_t& value, const Setting& s) override { line(s, std::to_string(value)); }
   void flag(bool& value, const Setting& s) override { line(s, value ? "true" : "false"); }
   void choice(std::string& value, const Setting& s, std::span<const std::string_view>) override { line(s, value); }
-  void text(std::string& value, const Setting& s, std::string_view) override { line(s, value.empty() ? "(none)" : value); }
+  void text(std::string& value, const Setting& s, std::string_view) override {
+    line(s, value.empty() ? "(none)" : value);
+  }
   void vector(Vec3d& value, const Setting& s, Range) override;
   void vector(Vec2d& value, const Setting& s, Range) override;
   void vectors(std::vector<Vec3d>& values, const Setting& s, Range) override;

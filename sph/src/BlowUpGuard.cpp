@@ -27,10 +27,11 @@ std::size_t firstBad(std::size_t n, const Executor& executor, Bad&& bad) {
 }  // namespace
 
 std::optional<GuardViolation> checkKinematics(const GuardSettings& settings, std::span<const Vec3> positions,
-                                              std::span<const Vec3> velocities,
-                                              std::span<const std::uint32_t> ids, const Executor& executor) {
+                                              std::span<const Vec3> velocities, std::span<const std::uint32_t> ids,
+                                              const Executor& executor) {
   const std::size_t n = positions.size();
-  std::size_t i = firstBad(n, executor, [&](std::size_t k) { return !positions[k].allFinite() || !velocities[k].allFinite(); });
+  std::size_t i =
+      firstBad(n, executor, [&](std::size_t k) { return !positions[k].allFinite() || !velocities[k].allFinite(); });
   if (i < n) return GuardViolation{"non-finite", format("particle %u has a non-finite position or velocity", ids[i])};
   i = firstBad(n, executor, [&](std::size_t k) { return !settings.domain.contains(positions[k]); });
   if (i < n) {
@@ -41,8 +42,8 @@ std::optional<GuardViolation> checkKinematics(const GuardSettings& settings, std
   const Real limit2 = settings.maxSpeed * settings.maxSpeed;
   i = firstBad(n, executor, [&](std::size_t k) { return velocities[k].squaredNorm() > limit2; });
   if (i < n)
-    return GuardViolation{"runaway-speed", format("particle %u speed %.4g m/s exceeds the runaway limit %.4g m/s", ids[i],
-                                                  double(velocities[i].norm()), double(settings.maxSpeed))};
+    return GuardViolation{"runaway-speed", format("particle %u speed %.4g m/s exceeds the runaway limit %.4g m/s",
+                                                  ids[i], double(velocities[i].norm()), double(settings.maxSpeed))};
   return std::nullopt;
 }
 
@@ -61,8 +62,8 @@ std::optional<GuardViolation> checkDensity(const GuardSettings& settings, Real r
 
 std::optional<GuardViolation> checkTimeStep(const GuardSettings& settings, Real dt) {
   if (!(dt >= settings.minTimeStep))
-    return GuardViolation{"time-step", format("time step %.3g s collapsed below %.3g s", double(dt),
-                                              double(settings.minTimeStep))};
+    return GuardViolation{"time-step",
+                          format("time step %.3g s collapsed below %.3g s", double(dt), double(settings.minTimeStep))};
   return std::nullopt;
 }
 

@@ -26,18 +26,19 @@ std::vector<Vec3> sampleTankWalls(const Aabb& inner, Real dx) {
   const Vec3 spacing(size.x() / n[0], size.y() / n[1], size.z() / n[2]);
   // Lattice coordinate c in [-1, n]: -1 and n are the layers outside the walls.
   auto at = [&](int i, int j, int k) {
-    return Vec3(inner.lower + spacing.cwiseProduct(Vec3(Real(i) + Real(0.5), Real(j) + Real(0.5), Real(k) + Real(0.5))));
+    return Vec3(inner.lower +
+                spacing.cwiseProduct(Vec3(Real(i) + Real(0.5), Real(j) + Real(0.5), Real(k) + Real(0.5))));
   };
   std::vector<Vec3> points;
   for (int j = -1; j <= n[1]; ++j)
     for (int i = -1; i <= n[0]; ++i) points.push_back(at(i, j, -1));  // floor
   for (int k = 0; k < n[2]; ++k) {
     for (int j = -1; j <= n[1]; ++j) {
-      points.push_back(at(-1, j, k));  // x = lower
+      points.push_back(at(-1, j, k));    // x = lower
       points.push_back(at(n[0], j, k));  // x = upper
     }
     for (int i = 0; i < n[0]; ++i) {
-      points.push_back(at(i, -1, k));  // y = lower
+      points.push_back(at(i, -1, k));    // y = lower
       points.push_back(at(i, n[1], k));  // y = upper
     }
   }
@@ -55,8 +56,8 @@ std::vector<Vec3> sampleBoxSurface(const Aabb& box, Real dx) {
       for (int i = 0; i < n[0]; ++i) {
         const bool onSurface = i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1;
         if (onSurface)
-          points.emplace_back(box.lower +
-                              spacing.cwiseProduct(Vec3(Real(i) + Real(0.5), Real(j) + Real(0.5), Real(k) + Real(0.5))));
+          points.emplace_back(
+              box.lower + spacing.cwiseProduct(Vec3(Real(i) + Real(0.5), Real(j) + Real(0.5), Real(k) + Real(0.5))));
       }
   return points;
 }

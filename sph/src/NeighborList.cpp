@@ -222,7 +222,8 @@ void mergeChunks(const std::vector<std::size_t>& chunkCount, std::size_t n, cons
     if (chunk > 0)
       for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += base;
     std::size_t from = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk) / static_cast<std::size_t>(chunks);
-    const std::size_t to = chunkBase[1] + toCopy * static_cast<std::size_t>(chunk + 1) / static_cast<std::size_t>(chunks);
+    const std::size_t to =
+        chunkBase[1] + toCopy * static_cast<std::size_t>(chunk + 1) / static_cast<std::size_t>(chunks);
     for (int c = 1; c < chunks && from < to; ++c) {
       const std::size_t lo = std::max(from, chunkBase[c]), hi = std::min(to, chunkBase[c + 1]);
       if (lo >= hi) continue;
@@ -291,6 +292,5 @@ void buildNeighborList(std::span<const Vec3> queries, std::span<const Vec3> poin
   });
   mergeChunks(chunkCount, n, executor, out);
 }
-
 
 }  // namespace sph

@@ -79,18 +79,34 @@ StepPipeline Simulation::buildPipeline() const {
   stages.push_back({"neighbours", Phase::NeighborSearch, {"position"}, {"neighbours"}, {}, &neighboursStage});
   stages.push_back({"density", Phase::Density, {"position", "neighbours"}, {"density"}, {"position"}, &densityStage});
   const PressureSolver::StageFields pressure = m_solver->pressureFields();
-  stages.push_back({"pressure", Phase::Pressure, {"density", "neighbours"}, pressure.writes, pressure.neighbourReads,
+  stages.push_back({"pressure",
+                    Phase::Pressure,
+                    {"density", "neighbours"},
+                    pressure.writes,
+                    pressure.neighbourReads,
                     &runSolverPressure});
-  stages.push_back({"forces", Phase::Forces, {"position", "velocity", "density", "pressure", "neighbours"},
-                    {"acceleration"}, {"position", "velocity", "density", "pressure"}, &runSolverForces});
-  stages.push_back({"reactions", Phase::BoundaryForces, {"position", "velocity", "density", "pressure", "neighbours"},
-                    {"boundary forces"}, {}, &runSolverReactions});
+  stages.push_back({"forces",
+                    Phase::Forces,
+                    {"position", "velocity", "density", "pressure", "neighbours"},
+                    {"acceleration"},
+                    {"position", "velocity", "density", "pressure"},
+                    &runSolverForces});
+  stages.push_back({"reactions",
+                    Phase::BoundaryForces,
+                    {"position", "velocity", "density", "pressure", "neighbours"},
+                    {"boundary forces"},
+                    {},
+                    &runSolverReactions});
   stages.push_back({"time step", Phase::TimeStep, {"velocity", "acceleration"}, {"dt"}, {}, &timeStepStage});
   stages.push_back({"kick", Phase::Integration, {"acceleration", "dt"}, {"velocity"}, {}, &kickStage});
   if (m_solver->hasImplicitSolve()) {
     const PressureSolver::StageFields solve = m_solver->solveFields();
-    stages.push_back({"pressure solve", Phase::Pressure, {"velocity", "density", "neighbours", "dt"}, solve.writes,
-                      solve.neighbourReads, &runSolverSolve});
+    stages.push_back({"pressure solve",
+                      Phase::Pressure,
+                      {"velocity", "density", "neighbours", "dt"},
+                      solve.writes,
+                      solve.neighbourReads,
+                      &runSolverSolve});
   }
   stages.push_back({"drift", Phase::Integration, {"velocity", "dt"}, {"position"}, {}, &driftStage});
   if (!bodies().empty())
@@ -100,8 +116,8 @@ StepPipeline Simulation::buildPipeline() const {
 }
 
 StepContext Simulation::context() {
-  return StepContext{*this,      m_parameters, m_executor, m_kernels, m_fluid, m_neighbors, m_boundary, *m_solver,
-                     m_steps,    m_lastTimeStep, Real(0)};
+  return StepContext{*this,      m_parameters, m_executor, m_kernels,      m_fluid, m_neighbors,
+                     m_boundary, *m_solver,    m_steps,    m_lastTimeStep, Real(0)};
 }
 
 std::optional<GuardViolation> Simulation::step() {

@@ -93,15 +93,13 @@ void UniformGrid::markOccupiedBlocks(std::size_t cells) {
   for (std::ptrdiff_t row = 0; row < ny * nz; ++row) {
     const std::uint8_t* in = b.data() + row * nx;
     std::uint8_t* out = a.data() + row * nx;
-    for (std::ptrdiff_t x = 0; x < nx; ++x)
-      out[x] = in[x] | (x > 0 ? in[x - 1] : 0) | (x + 1 < nx ? in[x + 1] : 0);
+    for (std::ptrdiff_t x = 0; x < nx; ++x) out[x] = in[x] | (x > 0 ? in[x - 1] : 0) | (x + 1 < nx ? in[x + 1] : 0);
   }
   for (std::ptrdiff_t z = 0; z < nz; ++z)
     for (std::ptrdiff_t y = 0; y < ny; ++y) {
       const std::uint8_t* in = a.data() + (z * ny + y) * nx;
       std::uint8_t* out = b.data() + (z * ny + y) * nx;
-      for (std::ptrdiff_t x = 0; x < nx; ++x)
-        out[x] = in[x] | (y > 0 ? in[x - nx] : 0) | (y + 1 < ny ? in[x + nx] : 0);
+      for (std::ptrdiff_t x = 0; x < nx; ++x) out[x] = in[x] | (y > 0 ? in[x - nx] : 0) | (y + 1 < ny ? in[x + nx] : 0);
     }
   for (std::ptrdiff_t z = 0; z < nz; ++z) {
     const std::uint8_t* in = b.data() + z * ny * nx;

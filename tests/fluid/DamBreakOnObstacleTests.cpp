@@ -31,7 +31,7 @@ TEST(DamBreakOnObstacle, BuildsTheBenchmarkGeometry) {
   ASSERT_EQ(scene.probePoints().size(), 12u);
   EXPECT_EQ(scene.probePoints()[4].name, "P1");
   EXPECT_NEAR(scene.probePoints()[4].position.x(), scene.obstacleBox().upper.x(), 1e-4);  // on the front face
-  EXPECT_EQ(built->simulation().boundary().objectCount(), 2u);                          // walls + obstacle
+  EXPECT_EQ(built->simulation().boundary().objectCount(), 2u);                            // walls + obstacle
 }
 
 TEST(DamBreakOnObstacle, WetBedCoversTheRestOfTheFloorButNotTheObstacle) {

@@ -78,9 +78,7 @@ TEST(DamBreakAutomaticSoundSpeed, KeepsTheMaximumDensityErrorNearTheDefaultTarge
   expectDensityErrorNearTarget(0.01);
 }
 
-TEST(DamBreakAutomaticSoundSpeed, KeepsTheMaximumDensityErrorNearALooserTarget) {
-  expectDensityErrorNearTarget(0.04);
-}
+TEST(DamBreakAutomaticSoundSpeed, KeepsTheMaximumDensityErrorNearALooserTarget) { expectDensityErrorNearTarget(0.04); }
 
 }  // namespace
 }  // namespace sph::scenes

@@ -131,7 +131,8 @@ void compareSeries(const fs::path& a, const fs::path& b, const std::string& pvd,
     }
     for (const auto& [name, va] : fa.arrays) {
       const auto it = fb.arrays.find(name);
-      if (it == fb.arrays.end() || it->second.size() != va.size()) return verdict.fail(file + ": array " + name + " differs in shape");
+      if (it == fb.arrays.end() || it->second.size() != va.size())
+        return verdict.fail(file + ": array " + name + " differs in shape");
       const std::size_t width = va.size() / std::max<std::size_t>(order.size(), 1);
       double& worst = arrays[name];
       for (std::size_t i = 0; i < order.size(); ++i)
@@ -194,7 +195,8 @@ int main(int argc, char** argv) {
   try {
     verdict.tolerance = std::stod(argv[3]);
     const fs::path a = argv[1], b = argv[2];
-    if (!fs::exists(a / "fluid.pvd") || !fs::exists(b / "fluid.pvd")) throw std::runtime_error("no fluid.pvd in both folders");
+    if (!fs::exists(a / "fluid.pvd") || !fs::exists(b / "fluid.pvd"))
+      throw std::runtime_error("no fluid.pvd in both folders");
     compareSeries(a, b, "fluid.pvd", verdict);
     compareSeries(a, b, "bodies.pvd", verdict);
     compareCsv(a, b, "probes.csv", verdict);

@@ -46,16 +46,16 @@ double pick(double shortValue, double longValue) { return stressLong() ? longVal
 struct StressScene {
   const Simulation* simulation = nullptr;
   const coupling::RigidBodyWorld* world = nullptr;  ///< may be null
-  Aabb tank;                   ///< inner walls of an open-top tank
-  std::vector<Aabb> solids;    ///< static obstacles
+  Aabb tank;                                        ///< inner walls of an open-top tank
+  std::vector<Aabb> solids;                         ///< static obstacles
   std::function<std::optional<GuardViolation>()> step;
 };
 
 /// The bounds checkStress() applies (derived from each case's parameters).
 struct StressLimits {
-  double maxDensityError = 0.5;   ///< max over particles and samples: the guard's 1.5 rho0
-  double meanDensityError = 0.03; ///< mean over particles, worst sample: a few times the target
-  double maxBodySpeed = 0;        ///< [m/s]: free fall from the drop height (+ throw), with margin
+  double maxDensityError = 0.5;    ///< max over particles and samples: the guard's 1.5 rho0
+  double meanDensityError = 0.03;  ///< mean over particles, worst sample: a few times the target
+  double maxBodySpeed = 0;         ///< [m/s]: free fall from the drop height (+ throw), with margin
   /// Allowed growth of kinetic + gravitational energy (fluid and bodies) over
   /// its start value, as a fraction of the start value measured from the
   /// tank floor.
@@ -80,8 +80,8 @@ double boxRotationalEnergy(const coupling::RigidBodyWorld& world, std::size_t b)
   if (box == nullptr) return 0;
   const Vec3d s = box->size.cast<double>();
   const double m = world.mass(b);
-  const Vec3d inertia = m / 12 * Vec3d(s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(),
-                                       s.x() * s.x() + s.y() * s.y());
+  const Vec3d inertia =
+      m / 12 * Vec3d(s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(), s.x() * s.x() + s.y() * s.y());
   const Vec3d w = (world.orientation(b).conjugate() * world.angularVelocity(b)).cast<double>();
   return 0.5 * (inertia.array() * w.array() * w.array()).sum();
 }
@@ -94,7 +94,8 @@ double totalEnergy(const StressScene& scene) {
   double e = 0;
   const auto x = sim.positions();
   const auto v = sim.velocities();
-  for (std::size_t i = 0; i < x.size(); ++i) e += m * (0.5 * double(v[i].squaredNorm()) + kG * (double(x[i].z()) - floor));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    e += m * (0.5 * double(v[i].squaredNorm()) + kG * (double(x[i].z()) - floor));
   if (scene.world) {
     for (std::size_t b = 0; b < scene.world->bodyCount(); ++b) {
       if (!scene.world->definition(b).dynamic) continue;
@@ -172,11 +173,12 @@ StressRecord runStress(const StressScene& scene, double endTime, int sampleEvery
 }
 
 void report(const char* name, const StressRecord& r) {
-  std::printf("[stress] %s: %s t %.3f s, %llu steps, density error max %.4f mean %.4f, body speed %.3f m/s, "
-              "energy growth %+.5f (end %+.5f), in wall %zu, in body %zu, spilled %zu\n",
-              name, r.failure ? ("stopped (" + r.failure->check + ": " + r.failure->message + ")").c_str() : "held",
-              r.time, static_cast<unsigned long long>(r.steps), r.worstDensity.max, r.worstDensity.mean, r.maxBodySpeed,
-              r.energyGrowth(), (r.energyEnd - r.energyStart) / r.energyStart, r.maxInWall, r.maxInBody, r.spilled);
+  std::printf(
+      "[stress] %s: %s t %.3f s, %llu steps, density error max %.4f mean %.4f, body speed %.3f m/s, "
+      "energy growth %+.5f (end %+.5f), in wall %zu, in body %zu, spilled %zu\n",
+      name, r.failure ? ("stopped (" + r.failure->check + ": " + r.failure->message + ")").c_str() : "held", r.time,
+      static_cast<unsigned long long>(r.steps), r.worstDensity.max, r.worstDensity.mean, r.maxBodySpeed,
+      r.energyGrowth(), (r.energyEnd - r.energyStart) / r.energyStart, r.maxInWall, r.maxInBody, r.spilled);
 }
 
 /// The shared checker: the run held to its end time and stayed physical.
@@ -349,9 +351,10 @@ TEST(StressStillWater, TwentySecondsStayStill) {
     if (t <= end / 4) early = std::max(early, k);
     if (t >= 3 * end / 4) late = std::max(late, k);
   }
-  std::printf("[stress] still_water_20s: kinetic energy max first quarter %.3e J, last quarter %.3e J, start "
-              "potential %.3e J\n",
-              early, late, r.energyStart);
+  std::printf(
+      "[stress] still_water_20s: kinetic energy max first quarter %.3e J, last quarter %.3e J, start "
+      "potential %.3e J\n",
+      early, late, r.energyStart);
   EXPECT_LT(late, early);
   EXPECT_LT(late, 1e-6 * r.energyStart);
 }

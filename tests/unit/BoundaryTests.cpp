@@ -21,7 +21,8 @@ TEST(BoxSampling, TankWallsAreOneLayerHalfASpacingOutsideWithoutDuplicates) {
   std::set<std::tuple<long, long, long>> seen;
   for (const auto& p : walls) {
     EXPECT_FALSE(inner.contains(p));
-    const auto key = std::make_tuple(std::lround(p.x() / dx * 2), std::lround(p.y() / dx * 2), std::lround(p.z() / dx * 2));
+    const auto key =
+        std::make_tuple(std::lround(p.x() / dx * 2), std::lround(p.y() / dx * 2), std::lround(p.z() / dx * 2));
     EXPECT_TRUE(seen.insert(key).second) << "duplicate at " << p.transpose();
     // each particle lies dx/2 outside a wall or the floor
     const Real out = std::max({inner.lower.x() - p.x(), p.x() - inner.upper.x(), inner.lower.y() - p.y(),
@@ -104,7 +105,8 @@ TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernels, RestingBlock,
-                         ::testing::Values(KernelChoice::CubicSpline, KernelChoice::WendlandC2, KernelChoice::Muller2003));
+                         ::testing::Values(KernelChoice::CubicSpline, KernelChoice::WendlandC2,
+                                           KernelChoice::Muller2003));
 
 }  // namespace
 }  // namespace sph

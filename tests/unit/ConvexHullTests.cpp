@@ -51,7 +51,8 @@ TEST(ConvexHull, RecoversCentroidAndPrincipalFrameOfAMovedBox) {
   EXPECT_LT((hull.centroid - t).norm(), 1e-5);
   EXPECT_NEAR(hull.shape.volume, 0.006, 1e-5 * 0.006);
   std::vector<double> expected{0.006 * 0.05 / 12, 0.006 * 0.10 / 12, 0.006 * 0.13 / 12};
-  for (int a = 0; a < 3; ++a) EXPECT_NEAR(hull.shape.principalInertia[a], expected[a], 1e-4 * expected[a]);  // ascending
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(hull.shape.principalInertia[a], expected[a], 1e-4 * expected[a]);  // ascending
   for (const Vec3& v : hull.shape.mesh->vertices) {
     const Vec3 inMesh = hull.centroid + hull.rotation * v;
     const Vec3 inBox = q.conjugate() * (inMesh - t);
@@ -89,7 +90,7 @@ TEST(ConvexHull, SurfaceParticlesLieHalfASpacingInsideAndCoverTheSurface) {
   const auto points = sampleBodySurface(hull.shape, dx);
   const Shape shape = hull.shape;
   for (const Vec3& x : points) {
-    ASSERT_TRUE(shapeContains(shape, x, -Real(0.5) * dx + Real(1e-4)));  // at least dx/2 deep
+    ASSERT_TRUE(shapeContains(shape, x, -Real(0.5) * dx + Real(1e-4)));   // at least dx/2 deep
     ASSERT_FALSE(shapeContains(shape, x, -Real(0.5) * dx - Real(1e-3)));  // and no deeper
   }
   // Every point of the surface has a particle within a spacing (no hole the
@@ -105,7 +106,8 @@ TEST(ConvexHull, SurfaceParticlesLieHalfASpacingInsideAndCoverTheSurface) {
                    b * (mesh.vertices[t[2]] - mesh.vertices[t[0]]);
     double nearest = 1e9;
     for (const Vec3& x : points) nearest = std::min(nearest, double((x - s).norm()));
-    ASSERT_LT(nearest, dx) << "surface point " << (hull.rotation * s).transpose() << " triangle " << (k % mesh.triangles.size()) << " a,b " << a << "," << b;
+    ASSERT_LT(nearest, dx) << "surface point " << (hull.rotation * s).transpose() << " triangle "
+                           << (k % mesh.triangles.size()) << " a,b " << a << "," << b;
   }
   // Not many more particles than the box sampler puts on the same box (684
   // against 438 measured: the strips within dx/2 of an edge crowd onto the

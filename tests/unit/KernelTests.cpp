@@ -80,8 +80,9 @@ TYPED_TEST(KernelTest, GradientMatchesFiniteDifferenceOfValue) {
   const double epsilon = 1e-3 * radius;
   double largest = 0;
   for (int s = 1; s < 100; ++s)
-    largest = std::max(largest, std::abs(double(this->kernel.gradient(Vec3(Real(s * radius / 100), 0, 0),
-                                                                      Real(s * radius / 100)).x())));
+    largest = std::max(
+        largest,
+        std::abs(double(this->kernel.gradient(Vec3(Real(s * radius / 100), 0, 0), Real(s * radius / 100)).x())));
   for (int trial = 0; trial < 200; ++trial) {
     Vec3d direction(unit(random), unit(random), unit(random));
     direction.normalize();

@@ -103,7 +103,8 @@ TEST(NeighborSearch, PointsOnCellBordersMatchBruteForce) {
   std::vector<Vec3> points;
   for (int i = -6; i <= 6; ++i)
     for (int j = -6; j <= 6; ++j)
-      for (int k = -6; k <= 6; ++k) points.emplace_back(Real(i) * radius / 2, Real(j) * radius / 2, Real(k) * radius / 2);
+      for (int k = -6; k <= 6; ++k)
+        points.emplace_back(Real(i) * radius / 2, Real(j) * radius / 2, Real(k) * radius / 2);
   expectSameAsBruteForce(points, points, radius, true, 2);
   // and with a radius exactly equal to the lattice spacing.
   expectSameAsBruteForce(points, points, radius / 2, true, 1);

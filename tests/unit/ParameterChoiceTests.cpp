@@ -23,8 +23,8 @@ TEST(ParameterChoice, SoundSpeedKeepsTheCompressionAtTheTarget) {
   EXPECT_TRUE(choice.warnings.empty());
   // and a ten times smaller target needs sqrt(10) times the speed
   scales.targetDensityError = Real(0.001);
-  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, "wcsph").soundSpeed,
-              std::sqrt(10.0) * choice.soundSpeed, 1e-3 * choice.soundSpeed);
+  EXPECT_NEAR(chooseParameters(scales, EosChoice::Tait, "wcsph").soundSpeed, std::sqrt(10.0) * choice.soundSpeed,
+              1e-3 * choice.soundSpeed);
 }
 
 TEST(ParameterChoice, ClassicStiffnessGivesTheSameSoundSpeed) {

@@ -22,7 +22,9 @@ struct Filled {
 };
 
 // Field values are functions of the particle id, so any misplaced value shows.
-Vec3 positionOf(std::uint32_t id) { return Vec3(Real(id % 17) * Real(0.1), Real((id / 17) % 13) * Real(0.1), Real(id / 221) * Real(0.1)); }
+Vec3 positionOf(std::uint32_t id) {
+  return Vec3(Real(id % 17) * Real(0.1), Real((id / 17) % 13) * Real(0.1), Real(id / 221) * Real(0.1));
+}
 Real densityOf(std::uint32_t id) { return Real(1000) + Real(id); }
 std::int32_t tagOf(std::uint32_t id) { return -static_cast<std::int32_t>(id) * 3; }
 

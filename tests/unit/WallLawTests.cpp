@@ -73,15 +73,16 @@ void setVelocities(Simulation& sim, const Vec3& velocity) {
   for (auto& field : state.fields) {
     if (field.name != "velocity") continue;
     ASSERT_EQ(field.valueSize, sizeof(Vec3));
-    for (std::size_t i = 0; i < sim.fluidCount(); ++i) std::memcpy(&field.bytes[i * sizeof(Vec3)], &velocity, sizeof(Vec3));
+    for (std::size_t i = 0; i < sim.fluidCount(); ++i)
+      std::memcpy(&field.bytes[i * sizeof(Vec3)], &velocity, sizeof(Vec3));
   }
   sim.restoreState(state);
 }
 
 struct SlidingLayer {
-  double wetArea = 0;       ///< the block's footprint [m^2]
-  double fluidForce = 0;    ///< sum of m a_x over the fluid [N]
-  double floorForce = 0;    ///< x load on the floor particles [N]
+  double wetArea = 0;     ///< the block's footprint [m^2]
+  double fluidForce = 0;  ///< sum of m a_x over the fluid [N]
+  double floorForce = 0;  ///< x load on the floor particles [N]
 };
 
 /// A 0.2 x 0.2 x 0.06 m block (dx 0.02 m) sliding at 1 m/s along x over a
@@ -98,7 +99,8 @@ SlidingLayer slideOverFloor(bool wallLaw, bool freeSlipFloor) {
   const Aabb block{Vec3::Zero(), Vec3(Real(0.2), Real(0.2), Real(0.06))};
   std::vector<Vec3> floor;
   for (int i = -3; i < 13; ++i)
-    for (int j = -3; j < 13; ++j) floor.push_back(Vec3((Real(i) + Real(0.5)) * dx, (Real(j) + Real(0.5)) * dx, -dx / 2));
+    for (int j = -3; j < 13; ++j)
+      floor.push_back(Vec3((Real(i) + Real(0.5)) * dx, (Real(j) + Real(0.5)) * dx, -dx / 2));
   StaticBoundary boundary;
   boundary.addObject(floor);
   if (freeSlipFloor) boundary.markFreeSlip([](const Vec3&) { return true; });

@@ -18,7 +18,7 @@
 namespace sph {
 
 struct GuardSettings {
-  Aabb domain;                       ///< particles must stay inside [m]
+  Aabb domain;  ///< particles must stay inside [m]
   /// Open tanks: a particle outside the domain above this height [m] went
   /// over the walls (spray); it is removed and counted as spilled, not
   /// treated as a blow-up. Scenes set it one support radius below the rim:
@@ -51,8 +51,8 @@ struct GuardViolation {
 
 /// Positions, velocities (after integration) and ids of the fluid.
 std::optional<GuardViolation> checkKinematics(const GuardSettings& settings, std::span<const Vec3> positions,
-                                              std::span<const Vec3> velocities,
-                                              std::span<const std::uint32_t> ids, const Executor& executor);
+                                              std::span<const Vec3> velocities, std::span<const std::uint32_t> ids,
+                                              const Executor& executor);
 
 std::optional<GuardViolation> checkDensity(const GuardSettings& settings, Real restDensity,
                                            std::span<const Real> densities, std::span<const std::uint32_t> ids,

@@ -19,8 +19,7 @@ namespace sph {
 class Executor {
  public:
   /// threads <= 0 means "all hardware threads".
-  explicit Executor(int threads = 1)
-      : m_threads(threads > 0 ? threads : std::max(1, omp_get_num_procs())) {}
+  explicit Executor(int threads = 1) : m_threads(threads > 0 ? threads : std::max(1, omp_get_num_procs())) {}
 
   int threads() const { return m_threads; }
 

@@ -49,8 +49,8 @@ struct IncompressibleSettings {
   int minIterations = 2;                  ///< of the density solve
   int maxIterations = 100;                ///< of each solve
   bool divergenceSolve = true;
-  Real relaxation = Real(0.5);            ///< Jacobi relaxation omega, (0, 1]
-  Real warmStart = Real(1);               ///< fraction of last step's pressure to start from, [0, 1]
+  Real relaxation = Real(0.5);  ///< Jacobi relaxation omega, (0, 1]
+  Real warmStart = Real(1);     ///< fraction of last step's pressure to start from, [0, 1]
 };
 
 /// The law of the wall on the fluid's first layer against static walls
@@ -84,7 +84,7 @@ struct FluidParameters {
   Real particleSpacing = Real(0.02);  ///< dx [m]; particle mass is rho0 dx^3
   Real supportRadiusFactor = 2;       ///< r_c / dx; 2 gives ~30 neighbours with the cubic spline
   KernelChoice kernel = KernelChoice::CubicSpline;
-  std::string solver = "wcsph";       ///< "wcsph" or "dfsph" (solvers/PressureSolver.hpp)
+  std::string solver = "wcsph";  ///< "wcsph" or "dfsph" (solvers/PressureSolver.hpp)
   /// The equation of state of the weakly compressible solver; its speed of
   /// sound also sets the wall repulsion's strength.
   EquationOfState eos = TaitEos{1000, 20};

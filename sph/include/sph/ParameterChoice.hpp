@@ -32,21 +32,21 @@
 namespace sph {
 
 struct FlowScales {
-  Real particleSpacing = Real(0.02);      ///< dx [m]
-  Real height = Real(0.5);                ///< H [m]
-  std::optional<Real> speed;              ///< U [m/s]; default sqrt(2 g H)
-  Real targetDensityError = Real(0.01);   ///< delta
-  Real gravity = Real(9.81);              ///< |g| [m/s^2]
+  Real particleSpacing = Real(0.02);     ///< dx [m]
+  Real height = Real(0.5);               ///< H [m]
+  std::optional<Real> speed;             ///< U [m/s]; default sqrt(2 g H)
+  Real targetDensityError = Real(0.01);  ///< delta
+  Real gravity = Real(9.81);             ///< |g| [m/s^2]
   Real speedValue() const;
 };
 
 /// What a user set by hand (unset: chosen).
 struct ParameterOverrides {
-  std::optional<Real> soundSpeed;   ///< c0 [m/s]
-  std::optional<Real> stiffness;    ///< classic k [m^2/s^2]: c0 = sqrt(k); not with soundSpeed
-  std::optional<Real> viscosity;    ///< nu [m^2/s]
-  std::optional<Real> alpha;        ///< artificial viscosity alpha
-  std::optional<Real> cfl;          ///< CFL factor
+  std::optional<Real> soundSpeed;           ///< c0 [m/s]
+  std::optional<Real> stiffness;            ///< classic k [m^2/s^2]: c0 = sqrt(k); not with soundSpeed
+  std::optional<Real> viscosity;            ///< nu [m^2/s]
+  std::optional<Real> alpha;                ///< artificial viscosity alpha
+  std::optional<Real> cfl;                  ///< CFL factor
   std::optional<Real> densityTolerance;     ///< DFSPH mean density error
   std::optional<Real> divergenceTolerance;  ///< DFSPH mean divergence error
   /// Static walls' shear: the law of the wall (true, the default: a real
@@ -55,9 +55,9 @@ struct ParameterOverrides {
 };
 
 struct ParameterChoice {
-  FlowScales scales;                ///< what the choice was made from
-  ParameterOverrides overrides;     ///< what was set by hand
-  FluidParameters parameters;       ///< with eos, viscosity, time step, DFSPH tolerances set
+  FlowScales scales;                  ///< what the choice was made from
+  ParameterOverrides overrides;       ///< what was set by hand
+  FluidParameters parameters;         ///< with eos, viscosity, time step, DFSPH tolerances set
   std::vector<std::string> warnings;  ///< one line each
   Real soundSpeed = 0, stiffness = 0, alpha = 0;
   /// One line, for the start of a run.

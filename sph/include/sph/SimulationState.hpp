@@ -28,9 +28,9 @@
 namespace sph {
 
 struct SimulationState {
-  double time = 0;               ///< [s]
+  double time = 0;  ///< [s]
   std::uint64_t steps = 0;
-  Real lastTimeStep = 0;         ///< [s]
+  Real lastTimeStep = 0;  ///< [s]
   std::uint64_t spilled = 0;
   std::uint64_t particleCount = 0;
   std::uint32_t nextId = 0;

@@ -24,9 +24,9 @@ struct TriangleMesh {
 /// bounds, for unit density: sums over the signed tetrahedra (origin,
 /// triangle), exact for any closed polyhedron.
 struct MeshMassProperties {
-  double volume = 0;                                     ///< [m^3]
-  Vec3d centroid = Vec3d::Zero();                        ///< [m]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     ///< about the centroid, per kg/m^3 [m^5]
+  double volume = 0;                                  ///< [m^3]
+  Vec3d centroid = Vec3d::Zero();                     ///< [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the centroid, per kg/m^3 [m^5]
 };
 MeshMassProperties massProperties(const TriangleMesh& mesh);
 

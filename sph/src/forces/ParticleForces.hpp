@@ -66,8 +66,8 @@ void forcePass(StepContext& ctx, const Term& term, const RepulsionPolicy& repuls
       if constexpr (Term::kPairs) pressureSum += term.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
       if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / (rhoi + rho[j])) * (v[j] - vi);
     }
-    const auto terms = boundary.template forceTerms<kViscous>(views, i, xi, vi, pi, rhoi, term, repulsion, kernels,
-                                                              neighbors);
+    const auto terms =
+        boundary.template forceTerms<kViscous>(views, i, xi, vi, pi, rhoi, term, repulsion, kernels, neighbors);
     Vec3 ai = g - pressureSum - terms.pressure + terms.repulsion;
     if constexpr (kViscous) ai += (Real(2) * nu * m) * viscositySum + terms.friction;
     boundary.applyWallLaw(i, vi, terms, ai);

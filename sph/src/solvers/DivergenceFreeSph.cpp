@@ -123,7 +123,8 @@ class DivergenceFreeSph final : public PressureSolver {
   Real densityRate(const StepContext& ctx, const Boundary& boundary, const typename Boundary::Views& views,
                    std::size_t i, const Vec3* v) const;
   /// The pressure the step's impulses amount to over `dt`, kappa_i / dt.
-  Real pressureOverDt(const Real* kappaDensity, const Real* kappaDivergence, Real divergenceScale, std::size_t i) const {
+  Real pressureOverDt(const Real* kappaDensity, const Real* kappaDivergence, Real divergenceScale,
+                      std::size_t i) const {
     return kappaDensity[i] + divergenceScale * kappaDivergence[i];
   }
 
@@ -172,10 +173,9 @@ void DivergenceFreeSph::solve(StepContext& ctx) {
         ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
           p[i] = rho[i] * pressureOverDt(kappa, kappaDivergence, divergenceScale, i);
         });
-        boundary.addImpulseReactions(ctx.fluid.positions(), ctx.fluid.densities(), ctx.fluid.mass(), kernels,
-                                     ctx.neighbors, ctx.executor, [&](std::size_t i) {
-                                       return pressureOverDt(kappa, kappaDivergence, divergenceScale, i);
-                                     });
+        boundary.addImpulseReactions(
+            ctx.fluid.positions(), ctx.fluid.densities(), ctx.fluid.mass(), kernels, ctx.neighbors, ctx.executor,
+            [&](std::size_t i) { return pressureOverDt(kappa, kappaDivergence, divergenceScale, i); });
       },
       ctx.kernels, ctx.boundary);
 }

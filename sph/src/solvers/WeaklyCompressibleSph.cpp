@@ -31,8 +31,11 @@ class WeaklyCompressibleSph final : public PressureSolver {
   void computePressure(StepContext& ctx) override {
     const Real* rho = ctx.fluid.densities().data();
     Real* p = ctx.fluid.pressures().data();
-    std::visit([&](const auto& eos) { ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { p[i] = eos.pressure(rho[i]); }); },
-               ctx.parameters.eos);
+    std::visit(
+        [&](const auto& eos) {
+          ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { p[i] = eos.pressure(rho[i]); });
+        },
+        ctx.parameters.eos);
   }
   void computeForces(StepContext& ctx) override {
     withPressureForm(ctx, [&](const auto& term) { computeParticleForces(ctx, term, kRepulsion); });
@@ -58,7 +61,8 @@ class WeaklyCompressibleSph final : public PressureSolver {
 
 }  // namespace
 
-std::unique_ptr<PressureSolver> makeWeaklyCompressibleSph(ParticleStore& /*fluid*/, const FluidParameters& /*parameters*/) {
+std::unique_ptr<PressureSolver> makeWeaklyCompressibleSph(ParticleStore& /*fluid*/,
+                                                          const FluidParameters& /*parameters*/) {
   return std::make_unique<WeaklyCompressibleSph>();
 }
 

@@ -41,7 +41,7 @@ struct CylinderShape {
 /// A convex polyhedron, in the body frame: its centroid at the origin and
 /// its axes the principal axes of inertia (made by makeConvexHull).
 struct ConvexHullShape {
-  std::shared_ptr<const TriangleMesh> mesh;  ///< closed, outward-wound, convex
+  std::shared_ptr<const TriangleMesh> mesh;       ///< closed, outward-wound, convex
   std::vector<Eigen::Matrix<Real, 4, 1>> planes;  ///< (n, d) per face: inside where n . x <= d
   double volume = 0;                              ///< [m^3]
   Vec3d principalInertia = Vec3d::Zero();         ///< per unit density [m^5]
@@ -69,13 +69,13 @@ bool shapeContains(const Shape& shape, const Vec3& local, Real margin);
 
 struct RigidBodyDef {
   Shape shape = BoxShape{};
-  Real density = 500;  ///< [kg/m^3]; used unless mass > 0
-  Real mass = 0;       ///< [kg]
+  Real density = 500;            ///< [kg/m^3]; used unless mass > 0
+  Real mass = 0;                 ///< [kg]
   Vec3 position = Vec3::Zero();  ///< centre of mass [m]
   Eigen::Quaternion<Real> orientation = Eigen::Quaternion<Real>::Identity();
   Vec3 linearVelocity = Vec3::Zero();   ///< [m/s]
   Vec3 angularVelocity = Vec3::Zero();  ///< [rad/s]
-  bool dynamic = true;  ///< false: fixed in place (still reports fluid loads)
+  bool dynamic = true;                  ///< false: fixed in place (still reports fluid loads)
   /// Bullet's collision shape is the body grown by this much on every side
   /// [m] (mass and inertia stay the true shape's). Scenes use dx/2: a body
   /// then rests dx/2 off a wall or another body, so that a fluid layer

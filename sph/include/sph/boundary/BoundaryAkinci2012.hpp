@@ -79,10 +79,10 @@ class BoundaryAkinci2012 {
   /// The boundary terms on one fluid particle, as accelerations [m/s^2]
   /// except the pressure sum, which the solver subtracts.
   struct ForceTerms {
-    Vec3 pressure = Vec3::Zero();   ///< sum_b wall(p_i, p_b) psi_b grad W_ib
-    Vec3 repulsion = Vec3::Zero();  ///< strength sum_b weight(r) x_ib
-    Vec3 friction = Vec3::Zero();   ///< nu_wall sum_b psi_b (v_b - v_i) lap W_ib
-    Real wallLawWeight = 0;         ///< S_i = sum_b psi_b W_ib over wall-law walls
+    Vec3 pressure = Vec3::Zero();       ///< sum_b wall(p_i, p_b) psi_b grad W_ib
+    Vec3 repulsion = Vec3::Zero();      ///< strength sum_b weight(r) x_ib
+    Vec3 friction = Vec3::Zero();       ///< nu_wall sum_b psi_b (v_b - v_i) lap W_ib
+    Real wallLawWeight = 0;             ///< S_i = sum_b psi_b W_ib over wall-law walls
     Vec3 wallLawNormal = Vec3::Zero();  ///< sum_b psi_b W_ib x_ib over the same
   };
 
@@ -138,8 +138,7 @@ class BoundaryAkinci2012 {
   template <class Term, class Kernels>
   void gatherReactions(const Term& term, const RepulsionPolicy& repulsion, std::span<const Vec3> x,
                        std::span<const Vec3> v, std::span<const Real> rho, std::span<const Real> p, Real mass,
-                       const Kernels& kernels, Neighborhood& neighbors, const Executor& executor,
-                       std::uint64_t step);
+                       const Kernels& kernels, Neighborhood& neighbors, const Executor& executor, std::uint64_t step);
   /// Sums each body's particle reactions into its force and torque.
   void sumBodyLoads() { m_bodies.sumReactions(m_bodyForces); }
   /// Force [N] on each static wall particle, as of step wallForcesStep().
@@ -158,8 +157,8 @@ class BoundaryAkinci2012 {
   void addGradients(const Views& views, std::size_t i, const Vec3& xi, const Kernels& kernels,
                     const Neighborhood& neighbors, GradientCache& cache, Vec3& sum) const;
   /// Adds the impulse's boundary part sum_b (rho0 psi_b s_i) grad W_ib to `dv`.
-  void addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors,
-                  const GradientCache& cache, Vec3& dv) const;
+  void addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors, const GradientCache& cache,
+                  Vec3& dv) const;
   /// Adds sum_b rho0 psi_b (v_i - v_b) . grad W_ib to `rate`.
   void addDensityRate(const Views& views, std::size_t i, const Vec3& vi, const Neighborhood& neighbors,
                       const GradientCache& cache, Real& rate) const;
@@ -228,8 +227,7 @@ Real BoundaryAkinci2012::densitySum(const Views& views, std::size_t i, const Vec
 template <bool kViscous, class Term, class Kernels>
 BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views& views, std::size_t i, const Vec3& xi,
                                                               const Vec3& vi, Real pi, Real rhoi, const Term& term,
-                                                              const RepulsionPolicy& repulsion,
-                                                              const Kernels& kernels,
+                                                              const RepulsionPolicy& repulsion, const Kernels& kernels,
                                                               const Neighborhood& neighbors) const {
   const auto& gradW = kernels.gradient;
   const auto& viscW = kernels.viscosity;
@@ -269,9 +267,9 @@ BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views& views
 
 template <class Term, class Kernels>
 void BoundaryAkinci2012::gatherReactions(const Term& term, const RepulsionPolicy& repulsion, std::span<const Vec3> x,
-                                         std::span<const Vec3> v, std::span<const Real> rho,
-                                         std::span<const Real> p, Real mass, const Kernels& kernels,
-                                         Neighborhood& neighbors, const Executor& executor, std::uint64_t step) {
+                                         std::span<const Vec3> v, std::span<const Real> rho, std::span<const Real> p,
+                                         Real mass, const Kernels& kernels, Neighborhood& neighbors,
+                                         const Executor& executor, std::uint64_t step) {
   if (m_recordWallForces) {
     gatherSet(Neighborhood::kWalls, term, repulsion, x, v, rho, p, mass, kernels, neighbors, executor, m_wallForces);
     m_wallForcesStep = step;
@@ -283,8 +281,8 @@ void BoundaryAkinci2012::gatherReactions(const Term& term, const RepulsionPolicy
 template <class Term, class Kernels>
 void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const RepulsionPolicy& repulsion,
                                    std::span<const Vec3> x, std::span<const Vec3> v, std::span<const Real> rho,
-                                   std::span<const Real> p, Real mass, const Kernels& kernels,
-                                   Neighborhood& neighbors, const Executor& executor, std::vector<Vec3>& out) {
+                                   std::span<const Real> p, Real mass, const Kernels& kernels, Neighborhood& neighbors,
+                                   const Executor& executor, std::vector<Vec3>& out) {
   const SetView view = views()[set];
   const std::size_t count = set == Neighborhood::kWalls ? m_walls.size() : m_bodies.size();
   const NeighborList& t = neighbors.transposed(set, count);
@@ -303,8 +301,7 @@ void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const Repu
         const Real pb = mirroredPressure(p[i], rho[i], x[i], view.x[b]);
         force += (m * term.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
       }
-      if (repulsion.repelled(i, fromBody, neighbors))
-        force -= (m * m_repulsionStrength * repulsionWeight(r)) * rib;
+      if (repulsion.repelled(i, fromBody, neighbors)) force -= (m * m_repulsionStrength * repulsionWeight(r)) * rib;
       if (nuWall > 0) {
         const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
         force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;
@@ -335,8 +332,8 @@ void BoundaryAkinci2012::addGradients(const Views& views, std::size_t i, const V
 
 template <class Kernels, class PressureOverDt>
 void BoundaryAkinci2012::addImpulseReactions(std::span<const Vec3> x, std::span<const Real> rho, Real mass,
-                                             const Kernels& kernels, Neighborhood& neighbors,
-                                             const Executor& executor, PressureOverDt&& pressureOverDt) {
+                                             const Kernels& kernels, Neighborhood& neighbors, const Executor& executor,
+                                             PressureOverDt&& pressureOverDt) {
   const Real m = mass, rho0 = m_restDensity;
   auto add = [&](std::size_t set, std::vector<Vec3>& out) {
     const SetView view = views()[set];

@@ -60,7 +60,7 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
   {
     cmodel.template forceTerms<true>(views, i, vector, vector, scalar, scalar, detail::ProbePressureForm{}, repulsion,
                                      kernels, neighbors)
-  } -> std::same_as<typename Model::ForceTerms>;
+    } -> std::same_as<typename Model::ForceTerms>;
   model.applyWallLaw(i, vector, terms, vector);
   model.setRecordWallForces(true);
   model.gatherReactions(detail::ProbePressureForm{}, repulsion, x, x, s, s, scalar, kernels, neighbors, executor,

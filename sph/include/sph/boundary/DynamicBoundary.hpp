@@ -19,8 +19,8 @@
 #include <span>
 #include <vector>
 
-#include "sph/boundary/BoundaryVolumeCalibration.hpp"
 #include "sph/Real.hpp"
+#include "sph/boundary/BoundaryVolumeCalibration.hpp"
 
 namespace sph {
 

@@ -29,9 +29,9 @@
 #include <span>
 #include <vector>
 
-#include "sph/boundary/BoundaryVolumeCalibration.hpp"
 #include "sph/Real.hpp"
 #include "sph/UniformGrid.hpp"
+#include "sph/boundary/BoundaryVolumeCalibration.hpp"
 
 namespace sph {
 

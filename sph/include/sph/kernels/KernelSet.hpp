@@ -32,9 +32,9 @@ struct KernelSet {
   ViscosityKernelMuller2003 viscosity;
 };
 
-using AnyKernelSet = std::variant<KernelSet<CubicSplineKernel, CubicSplineKernel>,
-                                  KernelSet<WendlandC2Kernel, WendlandC2Kernel>,
-                                  KernelSet<Poly6KernelMuller2003, SpikyKernelMuller2003>>;
+using AnyKernelSet =
+    std::variant<KernelSet<CubicSplineKernel, CubicSplineKernel>, KernelSet<WendlandC2Kernel, WendlandC2Kernel>,
+                 KernelSet<Poly6KernelMuller2003, SpikyKernelMuller2003>>;
 
 inline AnyKernelSet makeKernelSet(KernelChoice choice, Real supportRadius) {
   switch (choice) {
@@ -50,9 +50,12 @@ inline AnyKernelSet makeKernelSet(KernelChoice choice, Real supportRadius) {
 
 inline std::string_view kernelName(KernelChoice choice) {
   switch (choice) {
-    case KernelChoice::WendlandC2: return "wendland";
-    case KernelChoice::Muller2003: return "muller";
-    case KernelChoice::CubicSpline: break;
+    case KernelChoice::WendlandC2:
+      return "wendland";
+    case KernelChoice::Muller2003:
+      return "muller";
+    case KernelChoice::CubicSpline:
+      break;
   }
   return "cubic";
 }
