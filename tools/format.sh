@@ -13,10 +13,7 @@ fi
 existing=()
 for f in "${files[@]}"; do [[ -f "$f" ]] && existing+=("$f"); done
 if [[ "${1:-}" == "--check" ]]; then
-  bad=()
-  for f in "${existing[@]}"; do
-    clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-  done
+  mapfile -t bad < <(clang-format --dry-run --Werror "${existing[@]}" 2>&1 | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: .*/\1/p' | sort -u)
   if [[ ${#bad[@]} -gt 0 ]]; then
     echo "format: ${#bad[@]} of ${#existing[@]} files differ from .clang-format (run tools/dev format): ${bad[*]}"
     exit 1

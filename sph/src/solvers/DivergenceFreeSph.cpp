@@ -60,12 +60,8 @@ namespace {
 /// not corrected (as in the reference implementation).
 constexpr std::size_t kFullNeighbourhood = 20;
 /// Below this: a droplet, which feels the static walls' repulsion: the
-/// density constraint cannot hold a pressureless splash particle (measured:
-/// one crossed the SPHERIC tank's side wall). In the bulk the repulsion would
-/// double the pressure (a floating box rode on it at draft -0.001 m); from
-/// bodies, the thin surface layer around a floating box lifted it (draft
-/// 0.034 m against 0.050 m); with 20, the dam-break front, a thin sheet,
-/// felt it and led the experiment by RMS 0.46 a instead of 0.32 a.
+/// density constraint cannot hold a pressureless splash particle. Not in the
+/// bulk, nor from bodies: there it lifted a floating box (docs/validation.md).
 constexpr RepulsionPolicy kRepulsion{false, 8};
 
 /// No explicit pressure term: DFSPH's pressure acts through its impulses.
