@@ -60,15 +60,14 @@ void BoundaryAkinci2012::beginForces(std::size_t fluidCount) {
   if (m_wallLaw) m_wallShear.assign(fluidCount, Vec3::Zero());
 }
 
-void BoundaryAkinci2012::applyWallLaw(std::size_t i, const Vec3& vi, const ForceTerms& terms, Vec3& ai) {
-  if (!(terms.wallLawWeight > 0)) return;
-  const Vec3 n = terms.wallLawNormal.normalized();
+void BoundaryAkinci2012::applyWallShear(std::size_t i, Vec3 vi, Real weight, Vec3 normal, Vec3& ai) {
+  const Vec3 n = normal.normalized();
   const Vec3 tangential = vi - vi.dot(n) * n;
   const double perSpeed = m_wallShearTable.stressPerSpeed(double(tangential.norm()));  // u_tau^2 / u
   if (perSpeed > 0) {
     const Vec3 shear = Real(perSpeed * m_wallLawShearScale) * tangential;
     m_wallShear[i] = shear;
-    ai -= terms.wallLawWeight * shear;
+    ai -= weight * shear;
   }
 }
 
@@ -83,32 +82,6 @@ void BoundaryAkinci2012::resizeGradients(GradientCache& cache, const Neighborhoo
   for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
     const NeighborList* list = neighbors.boundary(s);
     cache[s].resize(list ? list->pairCount() : 0);
-  }
-}
-
-void BoundaryAkinci2012::addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors,
-                                    const GradientCache& cache, Vec3& dv) const {
-  if (si == Real(0)) return;
-  for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
-    const NeighborList* list = neighbors.boundary(s);
-    if (!list) continue;
-    const SetView& set = views[s];
-    const Vec3* gradients = cache[s].data() + list->offsets[i];
-    for (const std::uint32_t b : list->of(i)) dv += (m_restDensity * set.psi[b] * si) * *gradients++;
-  }
-}
-
-void BoundaryAkinci2012::addDensityRate(const Views& views, std::size_t i, const Vec3& vi,
-                                        const Neighborhood& neighbors, const GradientCache& cache, Real& rate) const {
-  for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
-    const NeighborList* list = neighbors.boundary(s);
-    if (!list) continue;
-    const SetView& set = views[s];
-    const Vec3* gradients = cache[s].data() + list->offsets[i];
-    for (const std::uint32_t b : list->of(i)) {
-      const Vec3 relative = set.v ? Vec3(vi - set.v[b]) : vi;
-      rate += m_restDensity * set.psi[b] * relative.dot(*gradients++);
-    }
   }
 }
 

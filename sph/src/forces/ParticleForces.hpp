@@ -35,8 +35,8 @@ namespace sph {
 
 namespace detail {
 
-template <bool kViscous, class Term, class Kernels, class Boundary>
-void forcePass(StepContext& ctx, const Term& term, const RepulsionPolicy& repulsion, const Kernels& kernels,
+template <bool kViscous, class Term, class Repulsion, class Kernels, class Boundary>
+void forcePass(StepContext& ctx, const Term& term, const Repulsion& repulsion, const Kernels& kernels,
                Boundary& boundary) {
   Fluid& fluid = ctx.fluid;
   const Vec3* x = fluid.positions().data();
@@ -70,7 +70,7 @@ void forcePass(StepContext& ctx, const Term& term, const RepulsionPolicy& repuls
         boundary.template forceTerms<kViscous>(views, i, xi, vi, pi, rhoi, term, repulsion, kernels, neighbors);
     Vec3 ai = g - pressureSum - terms.pressure + terms.repulsion;
     if constexpr (kViscous) ai += (Real(2) * nu * m) * viscositySum + terms.friction;
-    boundary.applyWallLaw(i, vi, terms, ai);
+    boundary.applyWallLaw(i, vi, terms.wallLawWeight, terms.wallLawNormal, ai);
     a[i] = ai;
   });
 }
@@ -78,8 +78,8 @@ void forcePass(StepContext& ctx, const Term& term, const RepulsionPolicy& repuls
 }  // namespace detail
 
 /// The "forces" stage with the solver's pressure form `term` and repulsion policy.
-template <class Term>
-void computeParticleForces(StepContext& ctx, const Term& term, const RepulsionPolicy& repulsion) {
+template <class Term, class Repulsion>
+void computeParticleForces(StepContext& ctx, const Term& term, const Repulsion& repulsion) {
   ctx.neighbors.exchange({"position", "velocity", "density", "pressure"});
   const bool viscous = ctx.parameters.viscosity > 0 || ctx.parameters.effectiveWallViscosity() > 0;
   std::visit(
@@ -94,8 +94,8 @@ void computeParticleForces(StepContext& ctx, const Term& term, const RepulsionPo
 
 /// The "reactions" stage: the boundary model gathers the reaction of the
 /// same terms on its particles.
-template <class Term>
-void computeParticleReactions(StepContext& ctx, const Term& term, const RepulsionPolicy& repulsion) {
+template <class Term, class Repulsion>
+void computeParticleReactions(StepContext& ctx, const Term& term, const Repulsion& repulsion) {
   const Fluid& fluid = ctx.fluid;
   std::visit(
       [&](const auto& kernels, auto& boundary) {

@@ -62,7 +62,7 @@ constexpr std::size_t kFullNeighbourhood = 20;
 /// Below this: a droplet, which feels the static walls' repulsion: the
 /// density constraint cannot hold a pressureless splash particle. Not in the
 /// bulk, nor from bodies: there it lifted a floating box (docs/validation.md).
-constexpr RepulsionPolicy kRepulsion{false, 8};
+constexpr RepelDropletsFromWalls<8> kRepulsion{};
 
 /// No explicit pressure term: DFSPH's pressure acts through its impulses.
 struct NoExplicitPressure {

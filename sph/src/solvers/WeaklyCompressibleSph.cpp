@@ -47,7 +47,7 @@ class WeaklyCompressibleSph final : public PressureSolver {
   StageFields pressureFields() const override { return {{"pressure"}, {}}; }
 
  private:
-  static constexpr RepulsionPolicy kRepulsion{true, 0};  // everyone, from walls and bodies
+  static constexpr RepelEveryone kRepulsion{};
 
   template <class Body>
   static void withPressureForm(const StepContext& ctx, Body&& body) {

@@ -53,15 +53,20 @@
 
 namespace sph {
 
-/// Which fluid particles feel the wall repulsion: a solver's choice.
-struct RepulsionPolicy {
-  bool fromBodies = true;  ///< from bodies' particles too, not only static walls
-  /// Only particles with fewer fluid + boundary neighbours than this (spray);
-  /// 0: every particle.
-  std::size_t belowNeighbours = 0;
-  bool repelled(std::size_t i, bool fromBody, const Neighborhood& neighbors) const {
-    if (fromBody && !fromBodies) return false;
-    return belowNeighbours == 0 || neighbors.count(i) < belowNeighbours;
+/// Which fluid particles feel the wall repulsion: a solver's choice, as a
+/// type (the test folds away where it is constant):
+///   static bool repelled(std::size_t i, bool fromBody, const Neighborhood&);
+/// Every particle, from walls and bodies (WCSPH: a pressureless particle
+/// would slide through the single layer).
+struct RepelEveryone {
+  static constexpr bool repelled(std::size_t, bool, const Neighborhood&) { return true; }
+};
+/// Only droplets, particles with fewer fluid + boundary neighbours than
+/// `kBelow`, and only from static walls (DFSPH).
+template <std::size_t kBelow>
+struct RepelDropletsFromWalls {
+  static bool repelled(std::size_t i, bool fromBody, const Neighborhood& neighbors) {
+    return !fromBody && neighbors.count(i) < kBelow;
   }
 };
 
@@ -110,22 +115,24 @@ class BoundaryAkinci2012 {
   // --- density ----------------------------------------------------------
   /// sum_b psi_b W_ib [1]; the density adds rho0 times it.
   template <class Kernels>
-  Real densitySum(const Views& views, std::size_t i, const Vec3& xi, const Kernels& kernels,
-                  const Neighborhood& neighbors) const;
+  [[gnu::always_inline]] Real densitySum(const Views& views, std::size_t i, Vec3 xi, const Kernels& kernels,
+                                         const Neighborhood& neighbors) const;
 
   // --- forces -----------------------------------------------------------
   /// The boundary terms on fluid particle i (see ForceTerms). `term` is the
   /// solver's pressure form (Term::kWalls false: no pressure term); with
   /// kViscous the friction.
-  template <bool kViscous, class Term, class Kernels>
-  ForceTerms forceTerms(const Views& views, std::size_t i, const Vec3& xi, const Vec3& vi, Real pi, Real rhoi,
-                        const Term& term, const RepulsionPolicy& repulsion, const Kernels& kernels,
-                        const Neighborhood& neighbors) const;
+  template <bool kViscous, class Term, class Repulsion, class Kernels>
+  [[gnu::always_inline]] ForceTerms forceTerms(const Views& views, std::size_t i, Vec3 xi, Vec3 vi, Real pi, Real rhoi,
+                                               const Term& term, const Repulsion& repulsion, const Kernels& kernels,
+                                               const Neighborhood& neighbors) const;
   /// Called before a force pass over `fluidCount` particles.
   void beginForces(std::size_t fluidCount);
   /// The law of the wall's shear on particle i, subtracted from `ai`; keeps
   /// it for the walls' reaction.
-  void applyWallLaw(std::size_t i, const Vec3& vi, const ForceTerms& terms, Vec3& ai);
+  [[gnu::always_inline]] void applyWallLaw(std::size_t i, Vec3 vi, Real weight, Vec3 normal, Vec3& ai) {
+    if (weight > 0) applyWallShear(i, vi, weight, normal, ai);
+  }
 
   // --- reactions --------------------------------------------------------
   /// Whether reactions() also records the fluid's force on every static wall
@@ -135,10 +142,10 @@ class BoundaryAkinci2012 {
   /// The reaction -m a_i(b) of the explicit terms (the force pass with
   /// `term`) on every boundary particle that needs it: the walls' when
   /// recording (stamped `step`, the step being taken), the bodies'.
-  template <class Term, class Kernels>
-  void gatherReactions(const Term& term, const RepulsionPolicy& repulsion, std::span<const Vec3> x,
-                       std::span<const Vec3> v, std::span<const Real> rho, std::span<const Real> p, Real mass,
-                       const Kernels& kernels, Neighborhood& neighbors, const Executor& executor, std::uint64_t step);
+  template <class Term, class Repulsion, class Kernels>
+  void gatherReactions(const Term& term, const Repulsion& repulsion, std::span<const Vec3> x, std::span<const Vec3> v,
+                       std::span<const Real> rho, std::span<const Real> p, Real mass, const Kernels& kernels,
+                       Neighborhood& neighbors, const Executor& executor, std::uint64_t step);
   /// Sums each body's particle reactions into its force and torque.
   void sumBodyLoads() { m_bodies.sumReactions(m_bodyForces); }
   /// Force [N] on each static wall particle, as of step wallForcesStep().
@@ -154,14 +161,14 @@ class BoundaryAkinci2012 {
   /// Adds sum_b rho0 psi_b grad W_ib to `sum` (fluid terms already in it)
   /// and stores each grad W_ib in `cache`.
   template <class Kernels>
-  void addGradients(const Views& views, std::size_t i, const Vec3& xi, const Kernels& kernels,
-                    const Neighborhood& neighbors, GradientCache& cache, Vec3& sum) const;
+  [[gnu::always_inline]] void addGradients(const Views& views, std::size_t i, Vec3 xi, const Kernels& kernels,
+                                           const Neighborhood& neighbors, GradientCache& cache, Vec3& sum) const;
   /// Adds the impulse's boundary part sum_b (rho0 psi_b s_i) grad W_ib to `dv`.
-  void addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors, const GradientCache& cache,
-                  Vec3& dv) const;
+  [[gnu::always_inline]] void addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors,
+                                         const GradientCache& cache, Vec3& dv) const;
   /// Adds sum_b rho0 psi_b (v_i - v_b) . grad W_ib to `rate`.
-  void addDensityRate(const Views& views, std::size_t i, const Vec3& vi, const Neighborhood& neighbors,
-                      const GradientCache& cache, Real& rate) const;
+  [[gnu::always_inline]] void addDensityRate(const Views& views, std::size_t i, Vec3 vi, const Neighborhood& neighbors,
+                                             const GradientCache& cache, Real& rate) const;
   /// Adds the reaction of the step's pressure impulses over dt,
   /// m rho0 psi_b (S_i / rho_i) grad W_ib with S_i / dt = pressureOverDt(i),
   /// to the walls' (when recording) and the bodies' reactions.
@@ -170,19 +177,21 @@ class BoundaryAkinci2012 {
                            Neighborhood& neighbors, const Executor& executor, PressureOverDt&& pressureOverDt);
 
  private:
+  /// The law of the wall's shear where particle i touches wall-law walls.
+  void applyWallShear(std::size_t i, Vec3 vi, Real weight, Vec3 normal, Vec3& ai);
   /// Hydrostatic extrapolation of the fluid pressure p_i at x_i to the wall
   /// particle at x_b (Adami et al. 2012, eq. 27, gravity term); walls only push.
-  Real mirroredPressure(Real pi, Real rhoi, const Vec3& xi, const Vec3& xb) const {
-    return std::max(Real(0), pi + rhoi * m_gravity.dot(xb - xi));
+  static Real mirroredPressure(Real pi, Real rhoi, const Vec3& gravity, const Vec3& xi, const Vec3& xb) {
+    return std::max(Real(0), pi + rhoi * gravity.dot(xb - xi));
   }
   /// The repulsion's weight (1 - r/dx)^2 / r for r < dx [1/m].
-  Real repulsionWeight(Real r) const {
-    if (r >= m_repulsionRange || r <= Real(0)) return Real(0);
-    const Real s = Real(1) - r / m_repulsionRange;
+  static Real repulsionWeight(Real r, Real range) {
+    if (r >= range || r <= Real(0)) return Real(0);
+    const Real s = Real(1) - r / range;
     return s * s / r;
   }
-  template <class Term, class Kernels>
-  void gatherSet(std::size_t set, const Term& term, const RepulsionPolicy& repulsion, std::span<const Vec3> x,
+  template <class Term, class Repulsion, class Kernels>
+  void gatherSet(std::size_t set, const Term& term, const Repulsion& repulsion, std::span<const Vec3> x,
                  std::span<const Vec3> v, std::span<const Real> rho, std::span<const Real> p, Real mass,
                  const Kernels& kernels, Neighborhood& neighbors, const Executor& executor, std::vector<Vec3>& out);
 
@@ -211,8 +220,8 @@ class BoundaryAkinci2012 {
 // --- templates ------------------------------------------------------------
 
 template <class Kernels>
-Real BoundaryAkinci2012::densitySum(const Views& views, std::size_t i, const Vec3& xi, const Kernels& kernels,
-                                    const Neighborhood& neighbors) const {
+inline Real BoundaryAkinci2012::densitySum(const Views& views, std::size_t i, Vec3 xi, const Kernels& kernels,
+                                           const Neighborhood& neighbors) const {
   const auto& w = kernels.density;
   Real sum = 0;
   for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
@@ -224,14 +233,16 @@ Real BoundaryAkinci2012::densitySum(const Views& views, std::size_t i, const Vec
   return sum;
 }
 
-template <bool kViscous, class Term, class Kernels>
-BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views& views, std::size_t i, const Vec3& xi,
-                                                              const Vec3& vi, Real pi, Real rhoi, const Term& term,
-                                                              const RepulsionPolicy& repulsion, const Kernels& kernels,
-                                                              const Neighborhood& neighbors) const {
+template <bool kViscous, class Term, class Repulsion, class Kernels>
+inline BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views& views, std::size_t i, Vec3 xi,
+                                                                     Vec3 vi, Real pi, Real rhoi, const Term& term,
+                                                                     const Repulsion& repulsion, const Kernels& kernels,
+                                                                     const Neighborhood& neighbors) const {
   const auto& gradW = kernels.gradient;
   const auto& viscW = kernels.viscosity;
   const bool wallLaw = m_wallLaw;
+  const Vec3 gravity = m_gravity;
+  const Real range = m_repulsionRange;
   ForceTerms terms;
   Vec3 repulsionSum = Vec3::Zero();  // sum_b (1 - r/dx)^2 / r x_ib
   Vec3 frictionSum = Vec3::Zero();   // sum_b psi_b (v_b - v_i) lap W_ib
@@ -250,10 +261,10 @@ BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views& views
         terms.wallLawNormal += weight * rib;
       }
       if constexpr (Term::kWalls) {
-        const Real pb = mirroredPressure(pi, rhoi, xi, set.x[b]);
+        const Real pb = mirroredPressure(pi, rhoi, gravity, xi, set.x[b]);
         terms.pressure += (term.wall(pi, rhoi, pb) * set.psi[b]) * gradW.gradient(rib, r);
       }
-      if (set.v ? repelledByBodies : repelledByWalls) repulsionSum += repulsionWeight(r) * rib;
+      if (set.v ? repelledByBodies : repelledByWalls) repulsionSum += repulsionWeight(r, range) * rib;
       if constexpr (kViscous) {
         const Vec3 relative = set.v ? Vec3(set.v[b] - vi) : Vec3(-vi);
         frictionSum += (set.psi[b] * viscW.laplacian(r)) * relative;
@@ -265,21 +276,23 @@ BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views& views
   return terms;
 }
 
-template <class Term, class Kernels>
-void BoundaryAkinci2012::gatherReactions(const Term& term, const RepulsionPolicy& repulsion, std::span<const Vec3> x,
+template <class Term, class Repulsion, class Kernels>
+void BoundaryAkinci2012::gatherReactions(const Term& term, const Repulsion& repulsion, std::span<const Vec3> x,
                                          std::span<const Vec3> v, std::span<const Real> rho, std::span<const Real> p,
                                          Real mass, const Kernels& kernels, Neighborhood& neighbors,
                                          const Executor& executor, std::uint64_t step) {
   if (m_recordWallForces) {
-    gatherSet(Neighborhood::kWalls, term, repulsion, x, v, rho, p, mass, kernels, neighbors, executor, m_wallForces);
+    gatherSet<Term, Repulsion, Kernels>(Neighborhood::kWalls, term, repulsion, x, v, rho, p, mass, kernels, neighbors,
+                                        executor, m_wallForces);
     m_wallForcesStep = step;
   }
   if (!m_bodies.empty())
-    gatherSet(Neighborhood::kBodies, term, repulsion, x, v, rho, p, mass, kernels, neighbors, executor, m_bodyForces);
+    gatherSet<Term, Repulsion, Kernels>(Neighborhood::kBodies, term, repulsion, x, v, rho, p, mass, kernels, neighbors,
+                                        executor, m_bodyForces);
 }
 
-template <class Term, class Kernels>
-void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const RepulsionPolicy& repulsion,
+template <class Term, class Repulsion, class Kernels>
+void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const Repulsion& repulsion,
                                    std::span<const Vec3> x, std::span<const Vec3> v, std::span<const Real> rho,
                                    std::span<const Real> p, Real mass, const Kernels& kernels, Neighborhood& neighbors,
                                    const Executor& executor, std::vector<Vec3>& out) {
@@ -298,10 +311,11 @@ void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const Repu
       const Real r = rib.norm();
       // Reaction -m a_i(b) of the pressure, repulsion, friction and wall-law terms.
       if constexpr (Term::kWalls) {
-        const Real pb = mirroredPressure(p[i], rho[i], x[i], view.x[b]);
+        const Real pb = mirroredPressure(p[i], rho[i], m_gravity, x[i], view.x[b]);
         force += (m * term.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
       }
-      if (repulsion.repelled(i, fromBody, neighbors)) force -= (m * m_repulsionStrength * repulsionWeight(r)) * rib;
+      if (repulsion.repelled(i, fromBody, neighbors))
+        force -= (m * m_repulsionStrength * repulsionWeight(r, m_repulsionRange)) * rib;
       if (nuWall > 0) {
         const Vec3 relative = view.v ? Vec3(view.v[b] - v[i]) : Vec3(-v[i]);
         force -= (m * nuWall * view.psi[b] * kernels.viscosity.laplacian(r)) * relative;
@@ -313,8 +327,8 @@ void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const Repu
 }
 
 template <class Kernels>
-void BoundaryAkinci2012::addGradients(const Views& views, std::size_t i, const Vec3& xi, const Kernels& kernels,
-                                      const Neighborhood& neighbors, GradientCache& cache, Vec3& sum) const {
+inline void BoundaryAkinci2012::addGradients(const Views& views, std::size_t i, Vec3 xi, const Kernels& kernels,
+                                             const Neighborhood& neighbors, GradientCache& cache, Vec3& sum) const {
   const auto& gradW = kernels.gradient;
   for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
     const NeighborList* list = neighbors.boundary(s);
@@ -326,6 +340,33 @@ void BoundaryAkinci2012::addGradients(const Views& views, std::size_t i, const V
       const Vec3 gradient = gradW.gradient(rib, rib.norm());
       *gradients++ = gradient;
       sum += (m_restDensity * set.psi[b]) * gradient;
+    }
+  }
+}
+
+inline void BoundaryAkinci2012::addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors,
+                                           const GradientCache& cache, Vec3& dv) const {
+  if (si == Real(0)) return;
+  for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
+    const NeighborList* list = neighbors.boundary(s);
+    if (!list) continue;
+    const SetView& set = views[s];
+    const Vec3* gradients = cache[s].data() + list->offsets[i];
+    for (const std::uint32_t b : list->of(i)) dv += (m_restDensity * set.psi[b] * si) * *gradients++;
+  }
+}
+
+inline void BoundaryAkinci2012::addDensityRate(const Views& views, std::size_t i, Vec3 vi,
+                                               const Neighborhood& neighbors, const GradientCache& cache,
+                                               Real& rate) const {
+  for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
+    const NeighborList* list = neighbors.boundary(s);
+    if (!list) continue;
+    const SetView& set = views[s];
+    const Vec3* gradients = cache[s].data() + list->offsets[i];
+    for (const std::uint32_t b : list->of(i)) {
+      const Vec3 relative = set.v ? Vec3(vi - set.v[b]) : vi;
+      rate += m_restDensity * set.psi[b] * relative.dot(*gradients++);
     }
   }
 }

@@ -47,7 +47,7 @@ using ProbeKernels = KernelSet<CubicSplineKernel, CubicSplineKernel>;
 template <class Model>
 concept BoundaryModel = requires(Model model, const Model& cmodel, const typename Model::Views& views,
                                  Neighborhood& neighbors, const detail::ProbeKernels& kernels,
-                                 const RepulsionPolicy& repulsion, typename Model::GradientCache& cache,
+                                 const RepelEveryone& repulsion, typename Model::GradientCache& cache,
                                  typename Model::ForceTerms terms, std::span<const Vec3> x, std::span<const Real> s,
                                  const Executor& executor, Vec3 vector, Real scalar, std::size_t i) {
   { cmodel.walls() } -> std::same_as<const StaticBoundary&>;
@@ -61,7 +61,7 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
     cmodel.template forceTerms<true>(views, i, vector, vector, scalar, scalar, detail::ProbePressureForm{}, repulsion,
                                      kernels, neighbors)
     } -> std::same_as<typename Model::ForceTerms>;
-  model.applyWallLaw(i, vector, terms, vector);
+  model.applyWallLaw(i, vector, terms.wallLawWeight, terms.wallLawNormal, vector);
   model.setRecordWallForces(true);
   model.gatherReactions(detail::ProbePressureForm{}, repulsion, x, x, s, s, scalar, kernels, neighbors, executor,
                         std::uint64_t{1});
