@@ -3,7 +3,7 @@ project(sph_fsi LANGUAGES CXX VERSION 0.1.0)
 
 option(SPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPH_BUILD_SCENES "Build the scene executables" ON)
-option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
+option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks (tools/dev bench-micro runs them)" ON)
 option(SPH_REAL_DOUBLE "Use double instead of float for the fluid's Real" OFF)
 option(SPH_TRAP_FP_EXCEPTIONS "Tests and scenes stop (SIGFPE) at the first invalid operation, division by zero or overflow" OFF)
 

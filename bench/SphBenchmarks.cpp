@@ -28,6 +28,7 @@
 
 #include "FloatingBox.hpp"
 #include "HydrostaticTank.hpp"
+#include "SceneInstance.hpp"
 #include "sph/NeighborList.hpp"
 #include "sph/PhaseProfile.hpp"
 #include "sph/UniformGrid.hpp"
@@ -45,21 +46,31 @@ int particlesAcrossFor(int size) { return size >= 50000 ? 46 : 22; }
 
 enum class Family { Passes, Step };
 
-scenes::HydrostaticTank& stillWater(int size, int threads, Family family) {
-  static std::map<std::tuple<int, int, Family>, std::unique_ptr<scenes::HydrostaticTank>> cache;
+/// A scene and its instance, built once per benchmark configuration.
+template <class S>
+struct Built {
+  S scene;
+  std::unique_ptr<scenes::SceneInstance> instance;
+  Built(S s, const scenes::RunSettings& run)
+      : scene(std::move(s)), instance(std::make_unique<scenes::SceneInstance>(scene, run)) {}
+  Simulation& simulation() { return instance->simulation(); }
+};
+
+Simulation& stillWater(int size, int threads, Family family) {
+  static std::map<std::tuple<int, int, Family>, std::unique_ptr<Built<scenes::HydrostaticTankScene>>> cache;
   auto& slot = cache[{size, threads, family}];
   if (!slot) {
-    scenes::HydrostaticTankDef def = scenes::defaultHydrostaticTankDef();
-    def.particleSpacing = kDx;
-    def.tankWidth = kDx * Real(particlesAcrossFor(size));
-    def.waterDepth = def.tankWidth;
-    def.threads = threads;
-    slot = std::make_unique<scenes::HydrostaticTank>(scenes::buildHydrostaticTank(def));
+    scenes::HydrostaticTankScene tank;
+    tank.width = tank.depth = double(kDx * Real(particlesAcrossFor(size)));
+    scenes::RunSettings run = tank.defaultRun();
+    run.particleSpacing = double(kDx);
+    run.threads = threads;
+    slot = std::make_unique<Built<scenes::HydrostaticTankScene>>(tank, run);
     for (int s = 0; s < kWarmupSteps; ++s)
-      if (slot->simulation.step()) throw std::runtime_error("benchmark tank blew up during warm-up");
-    slot->simulation.runStage("neighbours");  // lists for the current positions
+      if (slot->simulation().step()) throw std::runtime_error("benchmark tank blew up during warm-up");
+    slot->simulation().runStage("neighbours");  // lists for the current positions
   }
-  return *slot;
+  return slot->simulation();
 }
 
 void setCommonCounters(benchmark::State& state, const Simulation& sim) {
@@ -74,14 +85,14 @@ int threadsArg(const benchmark::State& state) { return static_cast<int>(state.ra
 // --- neighbour search ---------------------------------------------------
 
 void BM_ZOrderPermutation(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   const Real cellSize = gridCellSizeFor(sim.parameters().supportRadius());
   for (auto _ : state) benchmark::DoNotOptimize(zOrderPermutation(sim.positions(), cellSize));
   setCommonCounters(state, sim);
 }
 
 void BM_GridBuild(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   const Real cellSize = gridCellSizeFor(sim.parameters().supportRadius());
   UniformGrid grid;
   grid.build(sim.positions(), cellSize);  // as in a simulation, the grid keeps its capacity
@@ -94,7 +105,7 @@ void BM_GridBuild(benchmark::State& state) {
 
 /// The fluid -> fluid list query on a grid built once.
 void BM_NeighborListFluid(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   const Real radius = sim.parameters().supportRadius();
   UniformGrid grid;
   grid.build(sim.positions(), gridCellSizeFor(radius));
@@ -111,7 +122,7 @@ void BM_NeighborListFluid(benchmark::State& state) {
 /// The fluid -> static boundary list query (the boundary grid is built once
 /// by the simulation).
 void BM_NeighborListBoundary(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   const Real radius = sim.parameters().supportRadius();
   NeighborList list;
   auto build = [&] {
@@ -130,7 +141,7 @@ void BM_NeighborListBoundary(benchmark::State& state) {
 /// The whole neighbour phase of a step without the z-order sort: grid build,
 /// fluid and boundary lists.
 void BM_UpdateNeighbors(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   for (auto _ : state) sim.runStage("neighbours");
   setCommonCounters(state, sim);
 }
@@ -138,7 +149,7 @@ void BM_UpdateNeighbors(benchmark::State& state) {
 // --- fluid passes -------------------------------------------------------
 
 void BM_Density(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   for (auto _ : state) {
     sim.runStage("density");
     benchmark::ClobberMemory();
@@ -147,7 +158,7 @@ void BM_Density(benchmark::State& state) {
 }
 
 void BM_Pressure(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   for (auto _ : state) {
     sim.runStage("pressure");
     benchmark::ClobberMemory();
@@ -156,7 +167,7 @@ void BM_Pressure(benchmark::State& state) {
 }
 
 void BM_Forces(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Passes);
   for (auto _ : state) {
     sim.runStage("forces");
     benchmark::ClobberMemory();
@@ -178,7 +189,7 @@ void addPhaseCounters(benchmark::State& state, const PhaseProfile& before, const
 /// One WCSPH step (Simulation::step). Run with an iteration count that is a
 /// multiple of the reorder interval (25), so the z-order sort is amortised.
 void BM_Step(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Step).simulation;
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Step);
   const PhaseProfile before = sim.profile();
   for (auto _ : state)
     if (sim.step()) state.SkipWithError("the still-water tank blew up");
@@ -190,29 +201,31 @@ void BM_Step(benchmark::State& state) {
 /// share of the step spent in the exchange with Bullet (wrench, Bullet step,
 /// pushing the body state) and in gathering the body's reactions.
 void BM_CoupledStep(benchmark::State& state) {
-  static std::map<int, std::unique_ptr<scenes::FloatingBox>> cache;
+  static std::map<int, std::unique_ptr<Built<scenes::FloatingBoxScene>>> cache;
   const int threads = threadsArg(state);
-  auto& scene = cache[threads];
-  if (!scene) {
-    scenes::FloatingBoxDef def;
-    def.particleSpacing = kDx;
-    def.tank = Vec3(0.6, 0.6, 0.5);
-    def.waterDepth = Real(0.3);
-    def.boxSize = Vec3(0.2, 0.2, 0.06);
-    def.threads = threads;
-    scene = scenes::buildFloatingBox(def);
+  auto& slot = cache[threads];
+  if (!slot) {
+    scenes::FloatingBoxScene box;
+    box.tank = scenes::Vec3d(0.6, 0.6, 0.5);
+    box.waterDepth = 0.3;
+    box.boxSize = scenes::Vec3d(0.2, 0.2, 0.06);
+    scenes::RunSettings run = box.defaultRun();
+    run.particleSpacing = double(kDx);
+    run.threads = threads;
+    slot = std::make_unique<Built<scenes::FloatingBoxScene>>(box, run);
     for (int s = 0; s < kWarmupSteps; ++s)
-      if (scene->coupling->step()) throw std::runtime_error("floating box blew up during warm-up");
+      if (slot->instance->step()) throw std::runtime_error("floating box blew up during warm-up");
   }
-  Simulation& sim = *scene->simulation;
+  scenes::SceneInstance& scene = *slot->instance;
+  Simulation& sim = scene.simulation();
   const PhaseProfile before = sim.profile();
-  const double exchangeBefore = scene->coupling->couplingSeconds();
+  const double exchangeBefore = scene.couplingSeconds();
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state)
-    if (scene->coupling->step()) state.SkipWithError("the floating box blew up");
+    if (scene.step()) state.SkipWithError("the floating box blew up");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   addPhaseCounters(state, before, sim.profile());
-  state.counters["exchange_share"] = (scene->coupling->couplingSeconds() - exchangeBefore) / wall;
+  state.counters["exchange_share"] = (scene.couplingSeconds() - exchangeBefore) / wall;
   state.counters["body_forces_share"] = (sim.profile()[Phase::BoundaryForces] - before[Phase::BoundaryForces]) / wall;
   state.counters["body_particles"] = static_cast<double>(sim.bodies().size());
   setCommonCounters(state, sim);

@@ -1,27 +1,19 @@
 # The scene runner and the scene declarations, shared by the executables, the
 # tests and the benchmarks.
-add_library(scene_common
-  runner/BodyOutput.cpp
-  runner/Checkpoint.cpp
-  runner/CommandLine.cpp
-  runner/ReferenceData.cpp
-  runner/RunSettings.cpp
-  runner/RunSummary.cpp
-  runner/Scene.cpp
-  runner/SceneApplication.cpp
-  runner/SceneInstance.cpp
-  runner/SceneRunner.cpp
-  runner/Settings.cpp
-  SceneCatalog.cpp
-  hydrostatic-tank/HydrostaticTank.cpp
-  dam-break/DamBreak.cpp
-  dam-break-on-obstacle/DamBreakOnObstacle.cpp
-  dam-break-on-obstacle/Kleefsman2005.cpp
-  floating-box/FloatingBox.cpp
-)
+# Every .cpp of the runner and of the scene folders (a scene is a folder:
+# its declaration and the validation beside it).
+file(GLOB scene_sources CONFIGURE_DEPENDS runner/*.cpp */*.cpp)
+add_library(scene_common SceneCatalog.cpp ${scene_sources})
 # Reference data copied into the repository, with its citations.
 target_compile_definitions(scene_common PRIVATE SPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
-target_include_directories(scene_common PUBLIC . runner hydrostatic-tank dam-break dam-break-on-obstacle floating-box)
+file(GLOB scene_entries LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+set(scene_folders "")
+foreach(entry IN LISTS scene_entries)
+  if(IS_DIRECTORY ${entry} AND NOT entry MATCHES "/reference$")
+    list(APPEND scene_folders ${entry})
+  endif()
+endforeach()
+target_include_directories(scene_common PUBLIC . ${scene_folders})
 target_link_libraries(scene_common PUBLIC sph coupling output CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # One executable per scene of the catalog, all from main.cpp: the names are

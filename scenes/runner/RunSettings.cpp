@@ -110,7 +110,7 @@ ParameterOverrides RunSettings::overrides() const {
   o.alpha = real(alpha);
   o.densityTolerance = real(densityTolerance);
   o.divergenceTolerance = real(divergenceTolerance);
-  if (wallFriction != "law-of-the-wall") o.wallLaw = false;  // recorded as overridden only when it changes the default
+  if (wallFriction != "law-of-the-wall") o.wallLaw = false;
   return o;
 }
 

@@ -8,11 +8,6 @@ namespace sph::scenes {
 
 namespace {
 
-template <class T>
-nlohmann::json orNull(const std::optional<T>& value) {
-  return value ? nlohmann::json(double(*value)) : nlohmann::json(nullptr);
-}
-
 bool iterative(const FluidParameters& p) {
   const SolverEntry* entry = findSolver(p.solver);
   return entry && entry->traits.iterative;
@@ -55,7 +50,6 @@ double updatesPerSecond(const Simulation& sim, const SceneReport& report) {
 
 nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
   const FluidParameters& p = c.parameters;
-  const ParameterOverrides& o = c.overrides;
   nlohmann::json j;
   j["target_density_error"] = c.scales.targetDensityError;
   j["characteristic_height"] = c.scales.height;
@@ -72,17 +66,8 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
     j["density_tolerance"] = p.incompressible.densityTolerance;
     j["divergence_tolerance"] = p.incompressible.divergenceTolerance;
   }
-  j["overridden"] = {{"sound_speed", orNull(o.soundSpeed)},
-                     {"stiffness", orNull(o.stiffness)},
-                     {"viscosity", orNull(o.viscosity)},
-                     {"alpha", orNull(o.alpha)},
-                     {"cfl", orNull(o.cfl)},
-                     {"density_tolerance", orNull(o.densityTolerance)},
-                     {"divergence_tolerance", orNull(o.divergenceTolerance)}};
   j["wall_friction"] = p.boundary.wallLaw.enabled ? "law-of-the-wall" : "free-slip";
   if (p.boundary.wallLaw.enabled) j["wall_law_molecular_viscosity"] = p.boundary.wallLaw.molecularViscosity;
-  j["overridden"]["wall_friction"] =
-      o.wallLaw ? nlohmann::json(*o.wallLaw ? "law-of-the-wall" : "free-slip") : nlohmann::json(nullptr);
   j["warnings"] = c.warnings;
   return j;
 }

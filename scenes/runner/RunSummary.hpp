@@ -18,8 +18,8 @@
 
 namespace sph::scenes {
 
-/// run.json's "parameter_choice": the scales, the chosen values, what was
-/// overridden (only what was given) and the warnings.
+/// run.json's "parameter_choice": the scales, the chosen values and the
+/// warnings (what was set by hand is in "settings": the flags given).
 nlohmann::json parameterChoiceJson(const ParameterChoice& choice);
 
 /// run.json, all but the scene's own parts (settings, validation).

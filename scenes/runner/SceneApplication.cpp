@@ -48,10 +48,19 @@ std::shared_ptr<const std::string> readResume(const std::string& scene, const Ru
   }
 }
 
+/// The command line as typed, one word per argument.
+std::string commandLine(int argc, char** argv) {
+  std::string line;
+  for (int k = 0; k < argc; ++k) line += (k > 0 ? " " : "") + std::string(argv[k]);
+  return line;
+}
+
 void writeRunJson(const SceneRunner& runner, const std::string& name, Scene& scene, const SceneInstance& instance,
-                  const RunSettings& run, const SceneReport& report, const SceneValidation& validation) {
+                  const RunSettings& run, const SceneReport& report, const SceneValidation& validation,
+                  const std::string& command) {
   if (run.noOutput) return;
   nlohmann::json j = runSummary(name, instance, run, report);
+  j["command_line"] = command;
   j["settings"] = settingsJson(run, scene);
   j["validation"] = validation.json;
   output::writeFileAtomically(runner.folder() / "run.json", j.dump(2) + "\n");
@@ -87,7 +96,7 @@ int runScene(Scene& scene, int argc, char** argv) {
     return reportBadInput(name, e.what());
   }
   const SceneValidation validation = scene.validate(*instance, report);
-  writeRunJson(*runner, name, scene, *instance, run, report, validation);
+  writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv));
   const Simulation& sim = instance->simulation();
   if (report.failure)
     return reportBlowUp(name, sim.stepCount(), sim.time(), report.failure->check, report.failure->message);

@@ -1,0 +1,74 @@
+// The floating box's probes and its comparison with Archimedes' principle:
+// the water level away from the boxes, each box's draft and tilt.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "FloatingBox.hpp"
+#include "SceneInstance.hpp"
+
+namespace sph::scenes {
+
+double FloatingBoxScene::waterLevel(const SceneInstance& instance) const {
+  const FluidSampler sampler(instance.simulation());
+  const Real dx = instance.simulation().parameters().particleSpacing;
+  // Near a corner, two spacings from the walls, away from the boxes.
+  return sampler.waterHeight(Real(2) * dx + Real(0.5) * dx, Real(2.5) * dx, 0, m_inner.upper.z());
+}
+
+double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) const {
+  const coupling::RigidBodyWorld& world = *instance.world();
+  const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(world.definition(box).shape).size;
+  const auto q = world.orientation(box);
+  const Vec3 c = world.position(box);
+  double lowest = 1e30;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 local(corner & 1 ? half.x() : -half.x(), corner & 2 ? half.y() : -half.y(),
+                     corner & 4 ? half.z() : -half.z());
+    lowest = std::min(lowest, double((c + q * local).z()));
+  }
+  return waterLevel(instance) - lowest;
+}
+
+ProbeSet FloatingBoxScene::probes(const SceneInstance& instance) const {
+  ProbeSet probes;
+  probes.columns = {"water_level"};
+  probes.interval = 0.01;
+  const std::size_t count = instance.world()->bodyCount();
+  for (std::size_t b = 0; b < count; ++b) probes.columns.push_back("draft_" + std::to_string(b));
+  probes.sample = [this, &instance, count](const FluidSampler&) {
+    std::vector<double> values{waterLevel(instance)};
+    for (std::size_t b = 0; b < count; ++b) values.push_back(draft(instance, b));
+    return values;
+  };
+  return probes;
+}
+
+SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const SceneReport&) const {
+  const coupling::RigidBodyWorld& world = *instance.world();
+  const double expected = boxDensity / double(instance.simulation().parameters().restDensity) * boxSize.z();
+  SceneValidation v;
+  double worst = 0;
+  std::string drafts = "draft";
+  for (std::size_t b = 0; b < world.bodyCount(); ++b) {
+    const double d = draft(instance, b);
+    const double tilt = sph::scenes::tiltDegrees(world.orientation(b));
+    v.json["draft"].push_back(d);
+    v.json["tilt_degrees"].push_back(tilt);
+    worst = std::max(worst, std::abs(d - expected));
+    char text[96];
+    std::snprintf(text, sizeof(text), " %.4f m (tilt %.1f deg)", d, tilt);
+    drafts += text;
+  }
+  v.json["archimedes_draft"] = expected;
+  v.json["worst_draft_error"] = worst;
+  v.json["coupling_seconds"] = instance.couplingSeconds();
+  char text[96];
+  std::snprintf(text, sizeof(text), " vs Archimedes %.4f m; coupling %.2f s", expected, instance.couplingSeconds());
+  v.lines.push_back(drafts + text);
+  return v;
+}
+
+}  // namespace sph::scenes
