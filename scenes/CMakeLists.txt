@@ -16,6 +16,23 @@ endforeach()
 target_include_directories(scene_common PUBLIC . ${scene_folders})
 target_link_libraries(scene_common PUBLIC sph coupling output CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+# run.json's "made": the commit the build was configured at (re-read when
+# HEAD moves) and the build type.
+set(SPH_GIT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE SPH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT SPH_GIT_COMMIT)
+    set(SPH_GIT_COMMIT "unknown")
+  endif()
+  if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+  endif()
+endif()
+set_source_files_properties(runner/SceneApplication.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SPH_GIT_COMMIT=\"${SPH_GIT_COMMIT}\";SPH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+
 # One executable per scene of the catalog, all from main.cpp: the names are
 # read from SceneCatalog.cpp's lines {"name", &make<...>}.
 file(STRINGS SceneCatalog.cpp catalog_lines REGEX "^ *\\{\"[a-z0-9-]+\", &make<")

@@ -58,6 +58,7 @@ set_tests_properties(sph_core_has_no_bullet_or_vtk PROPERTIES LABELS unit)
 # Scene executables: bad input gets a one-line error naming the flag and exit 2.
 if(SPH_BUILD_SCENES)
   set(check ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_exit.sh)
+  set(probe_files ${CMAKE_CURRENT_SOURCE_DIR}/scenes/probes)
   set(bad_input_cases
     "hydrostatic-tank|--dx|--dx 0"
     "hydrostatic-tank|--dx|--dx -0.01"
@@ -101,6 +102,12 @@ if(SPH_BUILD_SCENES)
     "hydrostatic-tank|--sound-speed|--sound-speed 20 --solver dfsph"
     "dam-break|--wall-friction|--wall-friction no-slip"
     "floating-box|--max-steps|--max-steps -3"
+    "dam-break|unknown flag --end-tme (did you mean --end-time?)|--end-tme 1"
+    "floating-box|unknown flag --box-densty (did you mean --box-density?)|--box-densty=400"
+    "dam-break-on-obstacle|probe 'P1' at (3.5, 0.471, 0.021) lies outside the tank|--probes ${probe_files}/outside-the-tank.csv"
+    "dam-break-on-obstacle|line 2: a pressure probe needs z|--probes ${probe_files}/pressure-without-z.csv"
+    "dam-break-on-obstacle|line 2: has 4 fields, expected 5|--probes ${probe_files}/four-fields.csv"
+    "dam-break-on-obstacle|line 3: probe name 'H1' given twice|--probes ${probe_files}/name-twice.csv"
   )
   set(index 0)
   foreach(case IN LISTS bad_input_cases)
@@ -115,6 +122,24 @@ if(SPH_BUILD_SCENES)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(bad_input_${scene}_${index} PROPERTIES LABELS unit)
   endforeach()
+
+  # A probe file whose height probe leaves z empty is good input.
+  add_test(NAME probes_file_height_probe_without_z_runs
+    COMMAND $<TARGET_FILE:dam-break-on-obstacle> --probes ${probe_files}/good.csv --max-steps 1 --no-output)
+  # More threads than cores: a warning, and the run goes on.
+  add_test(NAME warns_about_more_threads_than_cores
+    COMMAND ${check} 0 "warning: --threads 1024 is more than this machine's" $<TARGET_FILE:dam-break>
+            --threads 1024 --max-steps 1 --no-output)
+  # A --dx too fine for the memory there is (here: ulimit -v 2 GB) is refused
+  # before the Simulation allocates, naming the estimate.
+  add_test(NAME bad_input_dx_beyond_memory
+    COMMAND bash -c "ulimit -v 2000000 && exec '${check}' 2 'GiB, more than the' '$<TARGET_FILE:floating-box>' --dx 0.004 --max-steps 1 --no-output")
+  # An --out that holds another run: refused, or replaced with --overwrite.
+  add_test(NAME out_folder_in_use_is_refused_or_overwritten
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_out_in_use.sh ${CMAKE_CURRENT_BINARY_DIR}/scenes/out-in-use
+            $<TARGET_FILE:dam-break> --dx 0.01 --end-time 0.03 --threads 1)
+  set_tests_properties(probes_file_height_probe_without_z_runs warns_about_more_threads_than_cores
+    bad_input_dx_beyond_memory out_folder_in_use_is_refused_or_overwritten PROPERTIES LABELS unit)
 endif()
 
 # Identity: short runs of every scene must give the digests recorded before
@@ -197,6 +222,23 @@ if(SPH_BUILD_SCENES)
             $<TARGET_FILE:hydrostatic-tank> --dx 0.05 --sound-speed 1.5 --alpha 0.1 --threads 1 --fps 100)
   set_tests_properties(stability_blow_up_keeps_output_dam_break_no_viscosity stability_blow_up_keeps_output_tank_slow_sound
     PROPERTIES LABELS stability)
+
+  # SIGTERM and SIGINT stop a run after a whole step with a checkpoint, a
+  # run.json marked interrupted and exit 143/130; --resume then gives the
+  # uninterrupted run's output.
+  set(interrupt ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_interrupt.sh)
+  add_test(NAME stability_sigterm_checkpoints_and_resumes_dam_break
+    COMMAND ${interrupt} $<TARGET_FILE:compare_runs> $<TARGET_FILE:dam-break>
+            ${CMAKE_CURRENT_BINARY_DIR}/stability/sigterm-dam-break TERM 143 0 -- --dx 0.004 --end-time 0.3 --fps 50 --threads 1)
+  add_test(NAME stability_sigint_checkpoints_and_resumes_floating_box
+    COMMAND ${interrupt} $<TARGET_FILE:compare_runs> $<TARGET_FILE:floating-box>
+            ${CMAKE_CURRENT_BINARY_DIR}/stability/sigint-floating-box INT 130 1e-5 -- --dx 0.05 --end-time 0.6 --fps 25 --body-rate 100 --threads 1)
+  # A write that fails mid-run (a full disk) ends in one line and exit 4.
+  add_test(NAME stability_write_failure_is_one_line
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_write_failure.sh ${CMAKE_CURRENT_BINARY_DIR}/stability/write-failure 50
+            $<TARGET_FILE:dam-break> --dx 0.004 --end-time 0.3 --fps 50 --threads 1)
+  set_tests_properties(stability_sigterm_checkpoints_and_resumes_dam_break stability_sigint_checkpoints_and_resumes_floating_box
+    stability_write_failure_is_one_line PROPERTIES LABELS stability)
 
   # Stress sweep: a fixed subset of tools/stress_sweep.py's random flag combinations;
   # every run must end held (exit 0), refused (exit 2, one line) or stopped

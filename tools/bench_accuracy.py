@@ -392,7 +392,8 @@ def estimate(plan, build, threads, quick_csv, out_dir):
         folder = scratch / case / f"{solver}-dx{dx:.5f}"
         folder.mkdir(parents=True, exist_ok=True)
         subprocess.run([str(build / "scenes" / CASES[case]["scene"]), "--solver", solver, "--dx", repr(dx),
-                        "--max-steps", "1", "--threads", str(threads), "--fps", "0.001", "--out", str(folder)],
+                        "--max-steps", "1", "--threads", str(threads), "--fps", "0.001", "--out", str(folder),
+                        "--overwrite"],
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
         particles = json.loads((folder / "run.json").read_text())["particles"]["fluid"]
         steps = float(ref["steps"]) * (end / float(ref["simulated_time"])) * (float(ref["dx"]) / dx)

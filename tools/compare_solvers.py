@@ -32,7 +32,7 @@ def main():
         for solver in args.solvers:
             out = pathlib.Path(args.out) / f"{solver}-dx{dx:.4f}"
             command = [str(scene), "--solver", solver, "--dx", str(dx), "--end-time", str(args.end_time),
-                       "--threads", str(args.threads), "--fps", "5", "--out", str(out)]
+                       "--threads", str(args.threads), "--fps", "5", "--out", str(out), "--overwrite"]
             print("running:", " ".join(command), file=sys.stderr, flush=True)
             subprocess.run(command, check=False, stdout=subprocess.DEVNULL)
             run = json.loads((out / "run.json").read_text())

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -18,14 +20,17 @@ std::filesystem::path temporaryName(const std::filesystem::path& path) {
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
   const auto temporary = temporaryName(path);
   {
+    errno = 0;
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
+    if (!out) throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
+      const int reason = errno;  // ENOSPC on a full disk, EFBIG past a file-size limit
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("writing '" + temporary.string() + "' failed (disk full?)");
+      throw std::runtime_error("writing '" + path.string() +
+                               "' failed: " + (reason != 0 ? std::strerror(reason) : "unknown error"));
     }
   }
   std::error_code error;

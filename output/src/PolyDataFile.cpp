@@ -1,30 +1,25 @@
 #include "PolyDataFile.hpp"
 
-#include <unistd.h>
-
 #include <vtkNew.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <stdexcept>
 #include <string>
-#include <system_error>
+
+#include "sph/output/AtomicFile.hpp"
 
 namespace sph::output {
 
 void writePolyDataAtomically(vtkPolyData* polyData, const std::filesystem::path& path) {
-  const auto temporary = path.parent_path() / (path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  // VTK writes to memory and the project's writer saves it: VTK's own file
+  // output neither reports a full disk reliably nor stays quiet about it.
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporary.string().c_str());
+  writer->WriteToOutputStringOn();
   writer->SetInputData(polyData);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  std::error_code error;
-  if (writer->Write() != 1) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot write '" + path.string() + "'");
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "' to '" + path.string() + "'");
+  if (writer->Write() != 1) throw std::runtime_error("cannot encode '" + path.string() + "' as VTK XML");
+  writeFileAtomically(path, writer->GetOutputString());
 }
 
 }  // namespace sph::output

@@ -1,6 +1,6 @@
 #pragma once
-// Private to output/: writes a vtkPolyData as binary, compressed .vtp under a
-// temporary name, then renames it over `path` (throws std::runtime_error).
+// Private to output/: encodes a vtkPolyData as binary, compressed .vtp in memory
+// and saves it with writeFileAtomically (throws std::runtime_error naming the file).
 
 #include <vtkPolyData.h>
 

@@ -74,6 +74,7 @@ SceneLayout DamBreakOnObstacleScene::layout(const RunSettings& run) {
   require(!dynamic || obstacleDensity <= 20000, "--obstacle-density must lie in (0, 20000] kg/m^3");
   require(!dynamic || m_hasObstacle, "--obstacle dynamic needs an obstacle (--obstacle-size > 0)");
   m_probes = probeFile.empty() ? spheric2Probes() : readProbeFile(probeFile);
+  requireProbesInside(m_probes, m_inner);
   SceneLayout layout;
   layout.tank = m_inner;
   layout.fluid = waterAt(dx);

@@ -62,8 +62,14 @@ class DamBreakOnObstacleScene final : public Scene {
 std::vector<ProbePoint> spheric2Probes();
 
 /// Reads probes from a CSV file with header `name,kind,x,y,z`, kind `height`
-/// or `pressure`; throws std::invalid_argument naming the line on bad input.
+/// or `pressure`; throws std::invalid_argument naming the line on bad input
+/// (not five fields, an unknown kind, a pressure probe without z, a name
+/// given twice). A height probe's z may be empty: it samples the column.
 std::vector<ProbePoint> readProbeFile(const std::filesystem::path& path);
+
+/// Throws std::invalid_argument naming the first probe outside `tank` (a
+/// height probe's z is not checked).
+void requireProbesInside(const std::vector<ProbePoint>& probes, const Aabb& tank);
 
 /// The comparison with the MARIN measurements: RMS error of each height probe
 /// over 0-2 s, and P1's first impact (5 ms running mean above 1000 Pa) and

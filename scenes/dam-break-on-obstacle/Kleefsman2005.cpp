@@ -1,6 +1,7 @@
 // The SPHERIC Test 2 probes and the comparison with the MARIN measurements
 // (Kleefsman et al. 2005, scenes/reference/spheric-test2-kleefsman2005).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -79,7 +80,9 @@ nlohmann::json impactJson(const Impact& simulated, const Impact& measured) {
 }
 
 std::string summaryLine(const nlohmann::json& validation) {
-  std::string line = "height RMS (0-2 s):";
+  char range[48];
+  std::snprintf(range, sizeof(range), "height RMS (0-%.3g s):", validation.value("height_rms_range_s", 2.0));
+  std::string line = range;
   if (validation.contains("height_rms_error_0_2s"))
     for (const auto& [name, value] : validation["height_rms_error_0_2s"].items()) {
       char text[48];
@@ -125,9 +128,14 @@ std::vector<ProbePoint> readProbeFile(const std::filesystem::path& path) {
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     std::stringstream fields(line);
-    std::string name, kind, x, y, z;
-    for (std::string* field : {&name, &kind, &x, &y, &z}) std::getline(fields, *field, ',');
+    std::vector<std::string> field;
+    for (std::string f; std::getline(fields, f, ',');) field.push_back(f);
+    if (!line.empty() && line.back() == ',') field.emplace_back();
     const std::string where = "--probes: line " + std::to_string(number) + ": ";
+    if (field.size() != 5)
+      throw std::invalid_argument(where + "has " + std::to_string(field.size()) +
+                                  " fields, expected 5 (name,kind,x,y,z)");
+    const std::string &name = field[0], &kind = field[1], &x = field[2], &y = field[3], &z = field[4];
     ProbePoint probe;
     probe.name = name;
     if (kind == "height")
@@ -136,16 +144,36 @@ std::vector<ProbePoint> readProbeFile(const std::filesystem::path& path) {
       probe.kind = ProbePoint::Kind::Pressure;
     else
       throw std::invalid_argument(where + "kind must be height or pressure");
+    if (z.empty() && probe.kind == ProbePoint::Kind::Pressure)
+      throw std::invalid_argument(where + "a pressure probe needs z");
     try {
       probe.position = Vec3(Real(std::stod(x)), Real(std::stod(y)), Real(z.empty() ? 0.0 : std::stod(z)));
     } catch (const std::exception&) {
       throw std::invalid_argument(where + "x, y, z must be numbers");
     }
     if (name.empty()) throw std::invalid_argument(where + "empty name");
+    for (const ProbePoint& other : probes)
+      if (other.name == name) throw std::invalid_argument(where + "probe name '" + name + "' given twice");
     probes.push_back(probe);
   }
   if (probes.empty()) throw std::invalid_argument("--probes: '" + path.string() + "' lists no probe");
   return probes;
+}
+
+void requireProbesInside(const std::vector<ProbePoint>& probes, const Aabb& tank) {
+  for (const ProbePoint& probe : probes) {
+    const Vec3& p = probe.position;
+    const bool pressure = probe.kind == ProbePoint::Kind::Pressure;
+    const bool inside = p.x() >= tank.lower.x() && p.x() <= tank.upper.x() && p.y() >= tank.lower.y() &&
+                        p.y() <= tank.upper.y() && (!pressure || (p.z() >= tank.lower.z() && p.z() <= tank.upper.z()));
+    if (!inside) {
+      char where[160];
+      std::snprintf(where, sizeof where, "(%g, %g, %g) lies outside the tank [0, %g] x [0, %g] x [0, %g] m",
+                    double(p.x()), double(p.y()), double(p.z()), double(tank.upper.x()), double(tank.upper.y()),
+                    double(tank.upper.z()));
+      throw std::invalid_argument("--probes: probe '" + probe.name + "' at " + where);
+    }
+  }
 }
 
 SceneValidation compareWithKleefsman2005(const std::vector<ProbePoint>& probes, const SceneReport& report) {
@@ -159,6 +187,8 @@ SceneValidation compareWithKleefsman2005(const std::vector<ProbePoint>& probes, 
   // "H3" and our H3 (x = 1.488) with column "H1".
   const std::map<std::string, std::size_t> dataColumn = {{"H1", 11}, {"H2", 10}, {"H3", 9}, {"H4", 12}};
   v.json["h1_h3_columns_swapped"] = true;
+  // The heights compare over 0-2 s, or to the end of a shorter run.
+  v.json["height_rms_range_s"] = std::min(2.0, report.probeRows.empty() ? 0.0 : report.probeRows.back()[0]);
   for (std::size_t p = 0; p < probes.size(); ++p) {
     const auto found = dataColumn.find(probes[p].name);
     if (found == dataColumn.end() || probes[p].kind != ProbePoint::Kind::Height) continue;

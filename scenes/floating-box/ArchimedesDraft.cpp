@@ -11,6 +11,10 @@
 
 namespace sph::scenes {
 
+namespace {
+constexpr double kSettledSpeed = 0.01;  ///< [m/s] below it a box counts as settled
+}  // namespace
+
 double FloatingBoxScene::waterLevel(const SceneInstance& instance) const {
   const FluidSampler sampler(instance.simulation());
   const Real dx = instance.simulation().parameters().particleSpacing;
@@ -62,11 +66,21 @@ SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const 
     std::snprintf(text, sizeof(text), " %.4f m (tilt %.1f deg)", d, tilt);
     drafts += text;
   }
+  // A draft read while a box still moves is not its equilibrium.
+  double fastest = 0;
+  for (std::size_t b = 0; b < world.bodyCount(); ++b)
+    fastest = std::max(fastest, double(world.linearVelocity(b).norm()));
+  const bool settled = fastest < kSettledSpeed;
   v.json["archimedes_draft"] = expected;
   v.json["worst_draft_error"] = worst;
+  v.json["measured_at_s"] = instance.simulation().time();
+  v.json["fastest_box_speed"] = fastest;
+  v.json["settled"] = settled;
   v.json["coupling_seconds"] = instance.couplingSeconds();
-  char text[96];
-  std::snprintf(text, sizeof(text), " vs Archimedes %.4f m; coupling %.2f s", expected, instance.couplingSeconds());
+  char text[200];
+  std::snprintf(text, sizeof(text), " vs Archimedes %.4f m at t = %.3g s, %s (fastest box %.3f m/s); coupling %.2f s",
+                expected, instance.simulation().time(), settled ? "settled" : "NOT settled", fastest,
+                instance.couplingSeconds());
   v.lines.push_back(drafts + text);
   return v;
 }

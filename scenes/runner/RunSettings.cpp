@@ -76,6 +76,8 @@ void RunSettings::declare(SettingVisitor& v) {
   v.number(endTime, {"--end-time", "s", "simulated time", K::Run}, kPositive);
   v.number(fps, {"--fps", "", "frames written per simulated second", K::Run}, kPositive);
   v.text(outputFolder, {"--out", "", "output folder (default results/<scene>)", K::Run}, "DIR");
+  v.flag(overwrite,
+         {"--overwrite", "", "replace the run an --out folder already holds (its frames, probes, run.json)", K::Run});
   v.flag(noOutput, {"--no-output", "", "write nothing but the summary lines", K::Run});
   v.flag(writeBoundary, {"--write-boundary", "", "also write the boundary particles (boundary.vtp)", K::Run});
   v.integer(threads, {"--threads", "", "OpenMP threads, 0 = all cores", K::Run}, 0, 1024);

@@ -14,6 +14,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "Settings.hpp"
 #include "sph/EquationOfState.hpp"
@@ -42,6 +43,7 @@ struct RunSettings {
   double endTime = 1;              ///< --end-time [s]
   double fps = 50;                 ///< --fps, frames per simulated second
   std::string outputFolder;        ///< --out, default results/<scene>
+  bool overwrite = false;          ///< --overwrite: replace the run an --out folder holds
   bool noOutput = false;           ///< --no-output
   bool writeBoundary = false;      ///< --write-boundary
   int threads = 0;                 ///< --threads, 0 = all cores
@@ -50,6 +52,8 @@ struct RunSettings {
   double checkpointEvery = 0;      ///< --checkpoint-every [simulated s], 0 = none
   std::string resumeFolder;        ///< --resume DIR
   bool stateDigest = false;        ///< --state-digest
+  /// The flags the command line gave (not a setting: the parser fills it).
+  std::vector<std::string> givenFlags;
 
   void declare(SettingVisitor& v);
 

@@ -129,7 +129,7 @@ void printStart(const std::string& scene, const SceneInstance& instance) {
 }
 
 void printEnd(const std::string& scene, const SceneInstance& instance, const SceneReport& report,
-              const SceneValidation& validation) {
+              const SceneValidation& validation, const std::string& folder) {
   const Simulation& sim = instance.simulation();
   std::printf("%s: %llu steps, %.1f s wall, %.3g particle-updates/s, max density error %.2f %%\n", scene.c_str(),
               static_cast<unsigned long long>(sim.stepCount()), report.wallSeconds, updatesPerSecond(sim, report),
@@ -140,6 +140,10 @@ void printEnd(const std::string& scene, const SceneInstance& instance, const Sce
                 report.wallSeconds > 0 ? 100 * sim.profile().seconds[k] / report.wallSeconds : 0.0);
   std::printf("\n");
   for (const std::string& line : validation.lines) std::printf("%s: %s\n", scene.c_str(), line.c_str());
+  if (!folder.empty())
+    std::printf("%s: wrote %zu frames (fluid.pvd%s), probes.csv%s and run.json to %s\n", scene.c_str(), report.frames,
+                instance.hasBodyOutput() ? ", bodies.pvd" : "", instance.hasBodyOutput() ? ", bodies.csv" : "",
+                folder.c_str());
   std::fflush(stdout);
 }
 

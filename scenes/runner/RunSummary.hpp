@@ -29,9 +29,9 @@ nlohmann::json runSummary(const std::string& scene, const SceneInstance& instanc
 /// The start: particle counts, spacing, threads; the parameter choice, and
 /// each of its warnings once on stderr.
 void printStart(const std::string& scene, const SceneInstance& instance);
-/// The end: steps, wall time, throughput, density error, then the
-/// validation's lines.
+/// The end: steps, wall time, throughput, density error, the validation's
+/// lines, and the folder written (`folder` empty: --no-output).
 void printEnd(const std::string& scene, const SceneInstance& instance, const SceneReport& report,
-              const SceneValidation& validation);
+              const SceneValidation& validation, const std::string& folder);
 
 }  // namespace sph::scenes

@@ -1,21 +1,53 @@
 #include "SceneApplication.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "Checkpoint.hpp"
 #include "CommandLine.hpp"
 #include "RunSummary.hpp"
 #include "SceneInstance.hpp"
 #include "SceneRunner.hpp"
+#include "StopSignal.hpp"
 #include "sph/output/AtomicFile.hpp"
 
 namespace sph::scenes {
 
 namespace {
+
+#ifndef SPH_GIT_COMMIT
+#define SPH_GIT_COMMIT "unknown"
+#endif
+#ifndef SPH_BUILD_TYPE
+#define SPH_BUILD_TYPE "unknown"
+#endif
+
+/// Warnings that do not stop a run: more threads than cores.
+void warnAboutSettings(const std::string& name, const RunSettings& run) {
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores > 0 && run.threads > int(cores))
+    std::fprintf(stderr,
+                 "%s: warning: --threads %d is more than this machine's %u cores: expect a slower run than "
+                 "with --threads %u\n",
+                 name.c_str(), run.threads, cores, cores);
+}
+
+/// The long flags the command line gave, in the order of the declarations.
+std::vector<std::string> givenFlags(const CLI::App& app) {
+  std::vector<std::string> flags;
+  for (const CLI::Option* option : app.get_options())
+    if (option->count() > 0 && !option->get_lnames().empty()) flags.push_back("--" + option->get_lnames().front());
+  return flags;
+}
 
 /// The parsed command line: -1 to run on, or the exit code.
 int parseSettings(Scene& scene, RunSettings& run, int argc, char** argv) {
@@ -30,6 +62,8 @@ int parseSettings(Scene& scene, RunSettings& run, int argc, char** argv) {
   const std::string problem =
       checkRunSettings(run, [&](std::string_view flag) { return app.count(std::string(flag)) > 0; });
   if (!problem.empty()) return reportBadInput(name, problem);
+  run.givenFlags = givenFlags(app);
+  warnAboutSettings(name, run);
   if (const std::string note = run.aliasNote(); !note.empty())
     std::fprintf(stderr, "%s: %s\n", name.c_str(), note.c_str());
   return -1;
@@ -55,15 +89,48 @@ std::string commandLine(int argc, char** argv) {
   return line;
 }
 
+/// Where and from what the run was made: commit, build type, date (UTC), host.
+nlohmann::json provenance() {
+  char host[256] = "unknown";
+  if (::gethostname(host, sizeof host) != 0) host[0] = '\0';
+  host[sizeof host - 1] = '\0';
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return {{"git_commit", SPH_GIT_COMMIT}, {"build_type", SPH_BUILD_TYPE}, {"date", date}, {"host", host}};
+}
+
 void writeRunJson(const SceneRunner& runner, const std::string& name, Scene& scene, const SceneInstance& instance,
                   const RunSettings& run, const SceneReport& report, const SceneValidation& validation,
                   const std::string& command) {
   if (run.noOutput) return;
   nlohmann::json j = runSummary(name, instance, run, report);
   j["command_line"] = command;
+  j["flags_given"] = run.givenFlags;
+  j["made"] = provenance();
   j["settings"] = settingsJson(run, scene);
   j["validation"] = validation.json;
+  if (report.interruptedBy != 0)
+    j["interrupted"] = {{"signal", signalName(report.interruptedBy)},
+                        {"checkpoint", (runner.folder() / kCheckpointFileName).string()},
+                        {"resume_with", "--resume " + runner.folder().string()}};
   output::writeFileAtomically(runner.folder() / "run.json", j.dump(2) + "\n");
+}
+
+/// The one line and exit code of a run that a signal stopped.
+int reportInterrupted(const std::string& name, const SceneRunner& runner, const RunSettings& run,
+                      const SceneReport& report, const Simulation& sim) {
+  const std::string signal = signalName(report.interruptedBy);
+  if (run.noOutput)
+    std::fprintf(stderr, "%s: stopped by %s at step %llu (t = %.5g s)\n", name.c_str(), signal.c_str(),
+                 static_cast<unsigned long long>(sim.stepCount()), sim.time());
+  else
+    std::fprintf(stderr, "%s: stopped by %s at step %llu (t = %.5g s): checkpoint written; continue with --resume %s\n",
+                 name.c_str(), signal.c_str(), static_cast<unsigned long long>(sim.stepCount()), sim.time(),
+                 runner.folder().string().c_str());
+  return 128 + report.interruptedBy;
 }
 
 }  // namespace
@@ -87,20 +154,29 @@ int runScene(Scene& scene, int argc, char** argv) {
     return reportBadInput(name, e.what());
   } catch (const std::runtime_error& e) {
     return reportBadInput(name, std::string("--out: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    return reportRunError(name, "out of memory while building the scene: use a coarser --dx");
   }
   printStart(name, *instance);
+  catchStopSignals();
   SceneReport report;
+  SceneValidation validation;
   try {
     report = runner->run(payload.get(), record);
+    validation = scene.validate(*instance, report);
+    writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv));
+    if (report.interruptedBy != 0) return reportInterrupted(name, *runner, run, report, instance->simulation());
   } catch (const CheckpointError& e) {
     return reportBadInput(name, e.what());
+  } catch (const std::bad_alloc&) {
+    return reportRunError(name, "out of memory during the run");
+  } catch (const std::exception& e) {  // a full disk, a folder removed mid-run
+    return reportRunError(name, e.what());
   }
-  const SceneValidation validation = scene.validate(*instance, report);
-  writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv));
   const Simulation& sim = instance->simulation();
   if (report.failure)
     return reportBlowUp(name, sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
-  printEnd(name, *instance, report, validation);
+  printEnd(name, *instance, report, validation, run.noOutput ? std::string() : runner->folder().string());
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "Checkpoint.hpp"
+#include "MemoryEstimate.hpp"
 #include "sph/coupling/ShapeMesh.hpp"
 
 namespace sph::scenes {
@@ -73,6 +74,7 @@ SceneInstance::SceneInstance(Scene& scene, const RunSettings& run) {
     bodies = coupling::sampleBodies(*m_world, dx);
   }
   if (layout.fluid.empty()) throw std::invalid_argument("--dx: the scene holds no fluid particle at this spacing");
+  requireMemoryFor(layout.fluid.size(), layout.walls.size() + bodies.size());
   const GuardSettings guard = guardFor(layout, m_choice, run.eosChoice(), m_world.get());
   m_simulation.emplace(fluid, layout.fluid, std::move(layout.walls), guard, Executor(run.threads), std::move(bodies));
   if (m_world) m_coupling = std::make_unique<coupling::FluidBodyCoupling>(*m_world, *m_simulation);

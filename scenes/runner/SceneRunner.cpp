@@ -7,6 +7,8 @@
 #include <cstdio>
 
 #include "Checkpoint.hpp"
+#include "OutputFolder.hpp"
+#include "StopSignal.hpp"
 #include "sph/StateDigest.hpp"
 #include "sph/output/AtomicFile.hpp"
 #include "sph/output/ParticleFrameWriter.hpp"
@@ -47,6 +49,7 @@ SceneRunner::SceneRunner(std::string sceneName, SceneInstance& instance, ProbeSe
       m_bodyInterval(run.bodyRate ? 1.0 / *run.bodyRate : m_frameInterval),
       m_bodyForces(instance.hasBodyOutput() && instance.bodyRowsNeedBoundaryForces()),
       m_interactive(::isatty(STDERR_FILENO) != 0) {
+  prepareOutputFolder(m_name, m_folder, run);
   if (writes()) output::ensureWritableFolder(m_folder);
   if (instance.hasBodyOutput()) m_bodies.emplace(m_folder, instance.bodyMeshes(), writes());
   m_report.probeColumns = m_probeTable.columns();
@@ -97,6 +100,11 @@ SceneReport SceneRunner::run(const std::string* resumePayload, const std::string
       writeCheckpoint(parameterRecord);
       while (m_schedule.nextCheckpoint <= sim.time()) m_schedule.nextCheckpoint += every;
     }
+    if (stopSignal() != 0 && !last) {
+      m_report.interruptedBy = stopSignal();
+      if (writes()) writeCheckpoint(parameterRecord);
+      break;
+    }
   }
   finish();
   return m_report;
@@ -104,7 +112,9 @@ SceneReport SceneRunner::run(const std::string* resumePayload, const std::string
 
 void SceneRunner::finish() {
   Simulation& sim = m_simulation;
-  if (!m_report.failure) writeFrame();  // the final state, unless the guard rejected it
+  // The final state, unless the guard rejected it or a signal stopped the
+  // run (its checkpoint holds that state, and --resume goes on from it).
+  if (!m_report.failure && m_report.interruptedBy == 0) writeFrame();
   if (writes()) m_probeTable.flush();
   if (m_bodies) m_bodies->flush();
   if (m_schedule.densitySamples > 0) m_report.meanDensityError /= m_schedule.densitySamples;

@@ -8,7 +8,8 @@
 ///        boundary.vtp            static walls (--write-boundary)
 ///        probes.csv              time + one column per probe
 ///        bodies.csv, bodies_NNNNNN.vtp, bodies.pvd   scenes with bodies
-///        checkpoint.bin          the full state (--checkpoint-every)
+///        checkpoint.bin          the full state (--checkpoint-every, and on
+///                                SIGINT or SIGTERM)
 ///
 /// Checkpoints (Checkpoint.hpp): after the first step at or past each
 /// multiple of --checkpoint-every (never the last step), the runner writes its
@@ -16,7 +17,10 @@
 /// rows so far, the statistics), the Simulation's and the bodies'. --resume
 /// restores all of it into the scene built from the same flags and goes on:
 /// the same frame numbers, probes.csv and fluid.pvd continue, and files a
-/// stopped run wrote after its checkpoint are overwritten.
+/// stopped run wrote after its checkpoint are overwritten. SIGINT and SIGTERM
+/// (StopSignal.hpp) stop the loop after the step in progress with a
+/// checkpoint of that state and no final frame, so --resume goes on as if
+/// nothing had happened.
 
 #include <chrono>
 #include <cstdint>
@@ -56,12 +60,14 @@ struct SceneReport {
   std::vector<std::string> probeColumns;       ///< "time" first
   std::optional<std::uint64_t> resumedStep;    ///< --resume: the checkpoint's step and time
   double resumedTime = 0;
+  int interruptedBy = 0;  ///< SIGINT or SIGTERM stopped the run after a whole step (StopSignal.hpp)
 };
 
 class SceneRunner {
  public:
   /// Checks that the output folder can be written (throws
-  /// std::runtime_error naming it otherwise) unless --no-output.
+  /// std::runtime_error naming it otherwise) unless --no-output, and that
+  /// it holds no other run (OutputFolder.hpp; std::invalid_argument).
   SceneRunner(std::string sceneName, SceneInstance& instance, ProbeSet probes, const RunSettings& run);
 
   /// Runs to --end-time or --max-steps. `resumePayload`: a checkpoint's

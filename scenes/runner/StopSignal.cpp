@@ -1,0 +1,31 @@
+#include "StopSignal.hpp"
+
+#include <csignal>
+
+namespace sph::scenes {
+
+namespace {
+
+volatile std::sig_atomic_t g_stopSignal = 0;
+
+extern "C" void recordStopSignal(int signal) {
+  g_stopSignal = signal;
+  std::signal(signal, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+}  // namespace
+
+void catchStopSignals() {
+  std::signal(SIGINT, recordStopSignal);
+  std::signal(SIGTERM, recordStopSignal);
+}
+
+int stopSignal() { return g_stopSignal; }
+
+std::string signalName(int signal) {
+  if (signal == SIGINT) return "SIGINT";
+  if (signal == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal);
+}
+
+}  // namespace sph::scenes
