@@ -5,7 +5,8 @@
 file(GLOB scene_sources CONFIGURE_DEPENDS runner/*.cpp */*.cpp)
 add_library(scene_common SceneCatalog.cpp ${scene_sources})
 # Reference data copied into the repository, with its citations.
-target_compile_definitions(scene_common PRIVATE SPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+target_compile_definitions(scene_common PRIVATE SPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+                                                SPH_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 file(GLOB scene_entries LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 set(scene_folders "")
 foreach(entry IN LISTS scene_entries)

@@ -138,6 +138,23 @@ if(SPH_BUILD_SCENES)
   add_test(NAME out_folder_in_use_is_refused_or_overwritten
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_out_in_use.sh ${CMAKE_CURRENT_BINARY_DIR}/scenes/out-in-use
             $<TARGET_FILE:dam-break> --dx 0.01 --end-time 0.03 --threads 1)
+  # Each validation scene plots its probes against its reference data.
+  set(plots ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_plots.sh)
+  set(plot_cases
+    "dam-break-on-obstacle|heights.png pressures.png|--dx 0.11 --end-time 0.5 --threads 1"
+    "dam-break|front.png|--dx 0.005715 --end-time 0.12 --threads 1"
+    "floating-box|draft.png motion.png|--dx 0.05 --end-time 0.3 --threads 1"
+    "hydrostatic-tank|floor-pressure.png|--dx 0.1 --end-time 0.3 --threads 1")
+  foreach(case IN LISTS plot_cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 scene)
+    list(GET parts 1 pngs)
+    list(GET parts 2 flags)
+    separate_arguments(flags)
+    add_test(NAME plots_against_reference_${scene}
+      COMMAND ${plots} ${CMAKE_CURRENT_BINARY_DIR}/scenes/plots-${scene} "${pngs}" $<TARGET_FILE:${scene}> ${flags})
+    set_tests_properties(plots_against_reference_${scene} PROPERTIES LABELS unit)
+  endforeach()
   set_tests_properties(probes_file_height_probe_without_z_runs warns_about_more_threads_than_cores
     bad_input_dx_beyond_memory out_folder_in_use_is_refused_or_overwritten PROPERTIES LABELS unit)
 endif()

@@ -97,7 +97,7 @@ def fastest_body(folder):
         bodies = sorted({c.split("_")[1] for c in reader.fieldnames or [] if c.startswith("vx_")})
         for row in reader:
             for b in bodies:
-                v = math.sqrt(sum(float(row[f"{c}_{b}"]) ** 2 for c in ("vx", "vy", "vz")))
+                v = math.sqrt(sum(float(row[f"{c}_{b}_m_s"]) ** 2 for c in ("vx", "vy", "vz")))
                 best = max(best, v)
     return best
 

@@ -98,7 +98,8 @@ SceneLayout DamBreakOnObstacleScene::layout(const RunSettings& run) {
 ProbeSet DamBreakOnObstacleScene::probes(const SceneInstance&) const {
   ProbeSet set;
   set.interval = 1e-3;
-  for (const auto& probe : m_probes) set.columns.push_back(probe.name);
+  for (const auto& probe : m_probes)
+    set.columns.push_back(probe.name + (probe.kind == ProbePoint::Kind::Height ? "_m" : "_Pa"));
   const Real top = m_inner.upper.z();
   set.sample = [this, top](const FluidSampler& sampler) {
     std::vector<double> values;

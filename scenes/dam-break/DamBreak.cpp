@@ -50,7 +50,7 @@ SceneLayout DamBreakScene::layout(const RunSettings& run) {
 
 ProbeSet DamBreakScene::probes(const SceneInstance&) const {
   const Real below = m_frontBelow;
-  return ProbeSet{{"front_x"}, 1e-3, [below](const FluidSampler& sampler) {
+  return ProbeSet{{"front_x_m"}, 1e-3, [below](const FluidSampler& sampler) {
                     return std::vector<double>{sampler.frontPosition(below).value_or(0.0)};
                   }};
 }

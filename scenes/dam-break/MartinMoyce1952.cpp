@@ -22,6 +22,7 @@ SceneValidation DamBreakScene::validate(const SceneInstance&, const SceneReport&
     return v;
   }
   v.json["reference"] = reference->file;
+  v.json["column_width_m"] = m_a;  // a, as built: Z = x/a, T = t sqrt(2g/a)
   const auto error = frontError(report.probeRows, *reference, m_a);
   if (!error) {
     v.lines.push_back("the run is too short to reach the reference points");

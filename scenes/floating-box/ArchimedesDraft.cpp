@@ -38,10 +38,10 @@ double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) c
 
 ProbeSet FloatingBoxScene::probes(const SceneInstance& instance) const {
   ProbeSet probes;
-  probes.columns = {"water_level"};
+  probes.columns = {"water_level_m"};
   probes.interval = 0.01;
   const std::size_t count = instance.world()->bodyCount();
-  for (std::size_t b = 0; b < count; ++b) probes.columns.push_back("draft_" + std::to_string(b));
+  for (std::size_t b = 0; b < count; ++b) probes.columns.push_back("draft_" + std::to_string(b) + "_m");
   probes.sample = [this, &instance, count](const FluidSampler&) {
     std::vector<double> values{waterLevel(instance)};
     for (std::size_t b = 0; b < count; ++b) values.push_back(draft(instance, b));

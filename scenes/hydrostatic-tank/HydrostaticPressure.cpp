@@ -58,8 +58,10 @@ HydrostaticSample HydrostaticTankScene::measure(const SceneInstance& instance) c
 
 ProbeSet HydrostaticTankScene::probes(const SceneInstance& instance) const {
   ProbeSet probes;
-  probes.columns = {"floor_pressure",    "fluid_pressure_at_floor", "pressure_gradient", "mean_density_error",
-                    "max_density_error", "kinetic_energy",          "particles_outside"};
+  // Units in the names; the density errors are fractions of rho0.
+  probes.columns = {"floor_pressure_Pa",  "fluid_pressure_at_floor_Pa", "pressure_gradient_Pa_per_m",
+                    "mean_density_error", "max_density_error",          "kinetic_energy_J",
+                    "particles_outside"};
   probes.interval = probeInterval;
   probes.needsBoundaryForces = true;
   probes.sample = [this, &instance](const FluidSampler&) {

@@ -10,11 +10,16 @@ namespace sph::scenes {
 BodyOutput::BodyOutput(const std::filesystem::path& folder, std::vector<TriangleMesh> meshes, bool enabled)
     : m_folder(folder), m_meshes(std::move(meshes)) {
   if (!enabled) return;
-  std::vector<std::string> columns{"time"};
+  // Per body b: position [m], orientation quaternion, velocity [m/s],
+  // angular velocity [rad/s], the fluid's force [N] and torque [N m].
+  std::vector<std::string> columns{"time_s"};
+  const std::pair<const char*, const char*> quantities[] = {
+      {"x", "_m"},      {"y", "_m"},      {"z", "_m"},      {"qw", ""},     {"qx", ""},
+      {"qy", ""},       {"qz", ""},       {"vx", "_m_s"},   {"vy", "_m_s"}, {"vz", "_m_s"},
+      {"wx", "_rad_s"}, {"wy", "_rad_s"}, {"wz", "_rad_s"}, {"fx", "_N"},   {"fy", "_N"},
+      {"fz", "_N"},     {"tx", "_N_m"},   {"ty", "_N_m"},   {"tz", "_N_m"}};
   for (std::size_t b = 0; b < m_meshes.size(); ++b)
-    for (const char* name : {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy",
-                             "fz", "tx", "ty", "tz"})
-      columns.push_back(std::string(name) + "_" + std::to_string(b));
+    for (const auto& [name, unit] : quantities) columns.push_back(std::string(name) + "_" + std::to_string(b) + unit);
   m_table.emplace(m_folder / "bodies.csv", columns);
   m_series.emplace(m_folder / "bodies.pvd");
 }

@@ -79,6 +79,8 @@ void RunSettings::declare(SettingVisitor& v) {
   v.flag(overwrite,
          {"--overwrite", "", "replace the run an --out folder already holds (its frames, probes, run.json)", K::Run});
   v.flag(noOutput, {"--no-output", "", "write nothing but the summary lines", K::Run});
+  v.flag(noPlots,
+         {"--no-plots", "", "skip the PNG plots of the probes against the reference data (<out>/plots/)", K::Run});
   v.flag(writeBoundary, {"--write-boundary", "", "also write the boundary particles (boundary.vtp)", K::Run});
   v.integer(threads, {"--threads", "", "OpenMP threads, 0 = all cores", K::Run}, 0, 1024);
   v.count(maxSteps,

@@ -45,6 +45,7 @@ struct RunSettings {
   std::string outputFolder;        ///< --out, default results/<scene>
   bool overwrite = false;          ///< --overwrite: replace the run an --out folder holds
   bool noOutput = false;           ///< --no-output
+  bool noPlots = false;            ///< --no-plots: no <out>/plots/*.png (RunPlots.hpp)
   bool writeBoundary = false;      ///< --write-boundary
   int threads = 0;                 ///< --threads, 0 = all cores
   std::uint64_t maxSteps = 0;      ///< --max-steps, 0 = no limit

@@ -84,8 +84,9 @@ struct SceneLayout {
 /// step that ends at or after each multiple of it (and at t = 0 unless they
 /// need boundary forces).
 struct ProbeSet {
-  std::vector<std::string> columns;  ///< without "time"
-  double interval = 1e-3;            ///< [s]
+  std::vector<std::string>
+      columns;  ///< without "time_s"; each name ends in its unit (H1_m, P1_Pa), none if a fraction or a count
+  double interval = 1e-3;  ///< [s]
   std::function<std::vector<double>(const FluidSampler&)> sample;
   /// The probes read Simulation::boundaryForces(): the runner records them
   /// in each sampled step.

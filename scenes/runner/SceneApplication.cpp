@@ -14,6 +14,7 @@
 
 #include "Checkpoint.hpp"
 #include "CommandLine.hpp"
+#include "RunPlots.hpp"
 #include "RunSummary.hpp"
 #include "SceneInstance.hpp"
 #include "SceneRunner.hpp"
@@ -177,6 +178,7 @@ int runScene(Scene& scene, int argc, char** argv) {
   if (report.failure)
     return reportBlowUp(name, sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
   printEnd(name, *instance, report, validation, run.noOutput ? std::string() : runner->folder().string());
+  if (!run.noOutput && !run.noPlots) writeRunPlots(name, runner->folder());
   return 0;
 }
 

@@ -24,7 +24,7 @@ std::filesystem::path outputFolder(const std::string& scene, const RunSettings& 
 }
 
 std::vector<std::string> withTime(const std::vector<std::string>& columns) {
-  std::vector<std::string> all{"time"};
+  std::vector<std::string> all{"time_s"};
   all.insert(all.end(), columns.begin(), columns.end());
   return all;
 }

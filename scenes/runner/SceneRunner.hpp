@@ -57,7 +57,7 @@ struct SceneReport {
   int maxDensityIterations = 0, maxDivergenceIterations = 0;
   double worstSolvedDensityError = 0, worstSolvedDivergenceError = 0;
   std::vector<std::vector<double>> probeRows;  ///< time first
-  std::vector<std::string> probeColumns;       ///< "time" first
+  std::vector<std::string> probeColumns;       ///< "time_s" first, units in the names
   std::optional<std::uint64_t> resumedStep;    ///< --resume: the checkpoint's step and time
   double resumedTime = 0;
   int interruptedBy = 0;  ///< SIGINT or SIGTERM stopped the run after a whole step (StopSignal.hpp)
