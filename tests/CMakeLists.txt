@@ -155,6 +155,17 @@ if(SPH_BUILD_SCENES)
       COMMAND ${plots} ${CMAKE_CURRENT_BINARY_DIR}/scenes/plots-${scene} "${pngs}" $<TARGET_FILE:${scene}> ${flags})
     set_tests_properties(plots_against_reference_${scene} PROPERTIES LABELS unit)
   endforeach()
+  # view.pvsm: it matches the run (files, radius dx/2, robust colour ranges,
+  # camera), and Debian's ParaView GUI loads it (skipped without ParaView).
+  set(view ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_view_state.sh)
+  add_test(NAME view_state_matches_the_run
+    COMMAND ${view} match ${CMAKE_CURRENT_BINARY_DIR}/scenes/view-match $<TARGET_FILE:floating-box>
+            --dx 0.05 --end-time 0.3 --write-boundary --threads 1)
+  add_test(NAME view_state_loads_in_paraview
+    COMMAND ${view} paraview ${CMAKE_CURRENT_BINARY_DIR}/scenes/view-paraview $<TARGET_FILE:dam-break-on-obstacle>
+            --dx 0.11 --end-time 0.2 --threads 1)
+  set_tests_properties(view_state_loads_in_paraview PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(view_state_matches_the_run view_state_loads_in_paraview PROPERTIES LABELS unit)
   set_tests_properties(probes_file_height_probe_without_z_runs warns_about_more_threads_than_cores
     bad_input_dx_beyond_memory out_folder_in_use_is_refused_or_overwritten PROPERTIES LABELS unit)
 endif()

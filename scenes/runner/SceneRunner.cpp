@@ -117,6 +117,11 @@ void SceneRunner::finish() {
   if (!m_report.failure && m_report.interruptedBy == 0) writeFrame();
   if (writes()) m_probeTable.flush();
   if (m_bodies) m_bodies->flush();
+  if (writes() && m_report.frames > 0) {
+    const Real dx = sim.parameters().particleSpacing;
+    writeParaViewState(
+        {m_folder, double(dx) / 2, m_instance.tank(), m_instance.hasBodyOutput(), m_run.writeBoundary, m_colourRanges});
+  }
   if (m_schedule.densitySamples > 0) m_report.meanDensityError /= m_schedule.densitySamples;
   if (sim.stepCount() > 0) {
     m_report.meanDensityIterations /= double(sim.stepCount());
@@ -171,6 +176,7 @@ void SceneRunner::writeFrame() {
   const std::string name = output::frameFileName("fluid", m_report.frames);
   output::writeFluidVtp(m_folder / name, m_simulation);
   m_series.add(m_simulation.time(), name);
+  m_colourRanges.add(m_simulation);
   m_probeTable.flush();
   if (m_bodies) m_bodies->writeFrame(m_report.frames, m_simulation.time(), m_instance.bodySnapshots());
   ++m_report.frames;

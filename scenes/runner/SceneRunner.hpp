@@ -8,6 +8,7 @@
 ///        boundary.vtp            static walls (--write-boundary)
 ///        probes.csv              time + one column per probe
 ///        bodies.csv, bodies_NNNNNN.vtp, bodies.pvd   scenes with bodies
+///        view.pvsm               a ParaView state that opens all of it (ParaViewState.hpp)
 ///        checkpoint.bin          the full state (--checkpoint-every, and on
 ///                                SIGINT or SIGTERM)
 ///
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "BodyOutput.hpp"
+#include "ParaViewState.hpp"
 #include "RunSettings.hpp"
 #include "Scene.hpp"
 #include "SceneInstance.hpp"
@@ -111,6 +113,7 @@ class SceneRunner {
   bool m_bodyForces;  ///< body rows read recorded boundary forces
   bool m_interactive;
   Schedule m_schedule;
+  ColourRanges m_colourRanges;  ///< over the frames written, for view.pvsm
   SceneReport m_report;
   std::chrono::steady_clock::time_point m_start;
   double m_startTime = 0, m_nextProgress = 0;
