@@ -123,6 +123,10 @@ if(SPH_BUILD_SCENES)
     set_tests_properties(bad_input_${scene}_${index} PROPERTIES LABELS unit)
   endforeach()
 
+  # tools/dev run offers only the catalog's scenes.
+  add_test(NAME bad_input_dev_run_unknown_scene
+    COMMAND ${check} 2 "tools/dev run: unknown scene 'reference'" ${PROJECT_SOURCE_DIR}/tools/dev run reference)
+  set_tests_properties(bad_input_dev_run_unknown_scene PROPERTIES LABELS unit)
   # A probe file whose height probe leaves z empty is good input.
   add_test(NAME probes_file_height_probe_without_z_runs
     COMMAND $<TARGET_FILE:dam-break-on-obstacle> --probes ${probe_files}/good.csv --max-steps 1 --no-output)
@@ -265,8 +269,11 @@ if(SPH_BUILD_SCENES)
   add_test(NAME stability_write_failure_is_one_line
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_write_failure.sh ${CMAKE_CURRENT_BINARY_DIR}/stability/write-failure 50
             $<TARGET_FILE:dam-break> --dx 0.004 --end-time 0.3 --fps 50 --threads 1)
+  add_test(NAME stability_output_folder_removed_is_one_line
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_folder_removed.sh ${CMAKE_CURRENT_BINARY_DIR}/stability/folder-removed
+            $<TARGET_FILE:dam-break> --dx 0.004 --end-time 0.3 --fps 50 --threads 1 --no-plots)
   set_tests_properties(stability_sigterm_checkpoints_and_resumes_dam_break stability_sigint_checkpoints_and_resumes_floating_box
-    stability_write_failure_is_one_line PROPERTIES LABELS stability)
+    stability_write_failure_is_one_line stability_output_folder_removed_is_one_line PROPERTIES LABELS stability)
 
   # Stress sweep: a fixed subset of tools/stress_sweep.py's random flag combinations;
   # every run must end held (exit 0), refused (exit 2, one line) or stopped

@@ -34,7 +34,7 @@ std::string flagPart(const std::string& word) { return word.substr(0, word.find(
 std::string withSuggestions(const CLI::App& app, const CLI::ExtrasError& error) {
   std::string flags;
   for (const std::string& word : app.remaining()) {
-    if (word.rfind("-", 0) != 0 || word.size() < 2 || std::isdigit(static_cast<unsigned char>(word[1]))) continue;
+    if (word.rfind('-', 0) != 0 || word.size() < 2 || std::isdigit(static_cast<unsigned char>(word[1]))) continue;
     flags += (flags.empty() ? "" : ", ") + flagPart(word);
     if (const std::string near = nearestFlag(app, flagPart(word)); !near.empty())
       flags += " (did you mean " + near + "?)";

@@ -12,21 +12,19 @@ namespace sph::scenes {
 namespace {
 
 /// Proxy ids of the state (any unique numbers do).
-enum Id : int {
-  kFluid = 1001,
-  kBodies = 1002,
-  kBoundary = 1003,
-  kPressureColours = 2001,
-  kSpeedColours = 2002,
-  kFluidShown = 3001,
-  kBodiesShown = 3002,
-  kBoundaryShown = 3003,
-  kPressureBar = 3501,
-  kView = 4001,
-  kLayout = 5001,
-  kTimeKeeper = 6001,
-  kAnimation = 6002,
-};
+constexpr int kFluid = 1001;
+constexpr int kBodies = 1002;
+constexpr int kBoundary = 1003;
+constexpr int kPressureColours = 2001;
+constexpr int kSpeedColours = 2002;
+constexpr int kFluidShown = 3001;
+constexpr int kBodiesShown = 3002;
+constexpr int kBoundaryShown = 3003;
+constexpr int kPressureBar = 3501;
+constexpr int kView = 4001;
+constexpr int kLayout = 5001;
+constexpr int kTimeKeeper = 6001;
+constexpr int kAnimation = 6002;
 
 /// Writes ParaView's XML for proxies and their properties.
 class StateXml {

@@ -75,7 +75,7 @@ class SettingVisitor {
 
 /// Anything with declare(SettingVisitor&).
 template <class T>
-concept Declared = requires(T t, SettingVisitor& v) {
+concept Declared = requires(T& t, SettingVisitor& v) {
   t.declare(v);
 };
 

@@ -6,10 +6,10 @@ namespace sph::scenes {
 
 namespace {
 
-volatile std::sig_atomic_t g_stopSignal = 0;
+volatile std::sig_atomic_t receivedStopSignal = 0;
 
 extern "C" void recordStopSignal(int signal) {
-  g_stopSignal = signal;
+  receivedStopSignal = signal;
   std::signal(signal, SIG_DFL);  // a second Ctrl-C ends the process at once
 }
 
@@ -20,7 +20,7 @@ void catchStopSignals() {
   std::signal(SIGTERM, recordStopSignal);
 }
 
-int stopSignal() { return g_stopSignal; }
+int stopSignal() { return receivedStopSignal; }
 
 std::string signalName(int signal) {
   if (signal == SIGINT) return "SIGINT";

@@ -60,6 +60,7 @@ void BoundaryAkinci2012::beginForces(std::size_t fluidCount) {
   if (m_wallLaw) m_wallShear.assign(fluidCount, Vec3::Zero());
 }
 
+// NOLINTNEXTLINE(performance-unnecessary-value-param): by value like the inline caller, applyWallLaw
 void BoundaryAkinci2012::applyWallShear(std::size_t i, Vec3 vi, Real weight, Vec3 normal, Vec3& ai) {
   const Vec3 n = normal.normalized();
   const Vec3 tangential = vi - vi.dot(n) * n;

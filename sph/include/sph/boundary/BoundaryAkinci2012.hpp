@@ -112,6 +112,10 @@ class BoundaryAkinci2012 {
   /// walls count as flow speed in the time step.
   double maxSpeedSquared(const Executor& executor) const;
 
+  // The per-pair terms take x_i and v_i by value on purpose: in registers,
+  // not reloaded through a reference in every pair (callgrind: 1.7 % fewer
+  // instructions per step, docs/validation.md).
+  // NOLINTBEGIN(performance-unnecessary-value-param)
   // --- density ----------------------------------------------------------
   /// sum_b psi_b W_ib [1]; the density adds rho0 times it.
   template <class Kernels>
@@ -391,5 +395,7 @@ void BoundaryAkinci2012::addImpulseReactions(std::span<const Vec3> x, std::span<
   if (m_recordWallForces) add(Neighborhood::kWalls, m_wallForces);
   if (!m_bodies.empty()) add(Neighborhood::kBodies, m_bodyForces);
 }
+
+// NOLINTEND(performance-unnecessary-value-param)
 
 }  // namespace sph
