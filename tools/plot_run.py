@@ -93,6 +93,18 @@ def title_of(run):
     return f"{run['scene']}: {solver}, dx {dx:.4g} m"
 
 
+def finish_grid(figure, axes, t, title):
+    """Shared time axis, grids, one legend and the title of a 2 x 2 figure."""
+    for ax in axes.flat:
+        ax.set_xlim(0, max(t[-1], 0.5))
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    axes.flat[0].legend(loc="upper right", fontsize=8)
+    figure.suptitle(title)
+    figure.tight_layout()
+
+
 def plot_spheric(run, probes, folder):
     validation = run.get("validation", {})
     experiment = read_table(REFERENCE / validation["reference"])
@@ -110,13 +122,7 @@ def plot_spheric(run, probes, folder):
         rms = validation.get("height_rms_error_0_2s", {}).get(name)
         ax.set_title(f"{name}" + (f": RMS {rms:.3f} m" if rms is not None else ""))
         ax.set_ylabel("water height [m]")
-        ax.set_xlim(0, max(t[-1], 0.5))
-        ax.grid(alpha=0.3)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-    axes.flat[0].legend(loc="upper right", fontsize=8)
-    figure.suptitle(title_of(run) + ": water heights")
-    figure.tight_layout()
+    finish_grid(figure, axes, t, title_of(run) + ": water heights")
     save(figure, folder, "heights.png")
 
     figure, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
@@ -130,17 +136,11 @@ def plot_spheric(run, probes, folder):
         ax.plot(t, [p / 1000 for p in mean], color="tab:red", lw=1.3, label="simulation, 5 ms mean")
         ax.set_title(name)
         ax.set_ylabel("pressure [kPa]")
-        ax.set_xlim(0, max(t[-1], 0.5))
-        ax.grid(alpha=0.3)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-    axes.flat[0].legend(loc="upper right", fontsize=8)
     p1 = validation.get("P1")
     note = ""
     if p1:
         note = f": P1 peak {p1['simulated_peak_pa'] / 1000:.1f} kPa (measured {p1['measured_peak_pa'] / 1000:.1f})"
-    figure.suptitle(title_of(run) + ": pressures on the obstacle" + note)
-    figure.tight_layout()
+    finish_grid(figure, axes, t, title_of(run) + ": pressures on the obstacle" + note)
     save(figure, folder, "pressures.png")
 
 

@@ -121,28 +121,23 @@ void fluidDisplay(StateXml& xml, const ViewContent& view) {
   xml.close();
 }
 
+/// A display of one colour: the bodies' surfaces, the wall particles.
+void solidDisplay(StateXml& xml, int id, int input, const char* representation, const std::vector<double>& colour,
+                  double opacity) {
+  xml.open("representations", "GeometryRepresentation", id, 21);
+  xml.proxies("Input", {input}, true);
+  xml.values("Representation", {representation});
+  xml.values("ColorArrayName", {"", "", "", "", ""});
+  xml.numbers("DiffuseColor", colour);
+  xml.numbers("AmbientColor", colour);
+  xml.numbers("Opacity", {opacity});
+  xml.numbers("Visibility", {1});
+  xml.close();
+}
+
 void bodyDisplays(StateXml& xml, const ViewContent& view) {
-  if (view.bodies) {
-    xml.open("representations", "GeometryRepresentation", kBodiesShown, 21);
-    xml.proxies("Input", {kBodies}, true);
-    xml.values("Representation", {"Surface"});
-    xml.values("ColorArrayName", {"", "", "", "", ""});
-    xml.numbers("DiffuseColor", {0.95, 0.55, 0.1});
-    xml.numbers("AmbientColor", {0.95, 0.55, 0.1});
-    xml.numbers("Visibility", {1});
-    xml.close();
-  }
-  if (view.boundary) {
-    xml.open("representations", "GeometryRepresentation", kBoundaryShown, 21);
-    xml.proxies("Input", {kBoundary}, true);
-    xml.values("Representation", {"Points"});
-    xml.values("ColorArrayName", {"", "", "", "", ""});
-    xml.numbers("DiffuseColor", {0.6, 0.6, 0.6});
-    xml.numbers("AmbientColor", {0.6, 0.6, 0.6});
-    xml.numbers("Opacity", {0.2});
-    xml.numbers("Visibility", {1});
-    xml.close();
-  }
+  if (view.bodies) solidDisplay(xml, kBodiesShown, kBodies, "Surface", {0.95, 0.55, 0.1}, 1.0);
+  if (view.boundary) solidDisplay(xml, kBoundaryShown, kBoundary, "Points", {0.6, 0.6, 0.6}, 0.2);
 }
 
 /// Looks at the tank's centre from the front right, above, from a distance
