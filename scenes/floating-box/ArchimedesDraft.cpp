@@ -22,7 +22,7 @@ double FloatingBoxScene::waterLevel(const SceneInstance& instance) const {
   return sampler.waterHeight(Real(2) * dx + Real(0.5) * dx, Real(2.5) * dx, 0, m_inner.upper.z());
 }
 
-double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) const {
+double FloatingBoxScene::bottom(const SceneInstance& instance, std::size_t box) const {
   const coupling::RigidBodyWorld& world = *instance.world();
   const Vec3 half = Real(0.5) * std::get<coupling::BoxShape>(world.definition(box).shape).size;
   const auto q = world.orientation(box);
@@ -33,7 +33,33 @@ double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) c
                      corner & 4 ? half.z() : -half.z());
     lowest = std::min(lowest, double((c + q * local).z()));
   }
-  return waterLevel(instance) - lowest;
+  return lowest;
+}
+
+double FloatingBoxScene::draft(const SceneInstance& instance, std::size_t box) const {
+  return waterLevel(instance) - bottom(instance, box);
+}
+
+double FloatingBoxScene::levelFromFluidVolume(const SceneInstance& instance) const {
+  const Simulation& sim = instance.simulation();
+  // Its mass over rho0: sum m/rho would count the surface particles' kernel
+  // deficit (rho < rho0 there) as volume, 0.34 dx of level in the default run.
+  const double volume = double(sim.particleMass()) * double(sim.fluidCount()) / double(sim.parameters().restDensity);
+  const coupling::RigidBodyWorld& world = *instance.world();
+  const double area = double(m_inner.size().x() * m_inner.size().y());
+  // A h = V + sum_b A_b (clamp(h, bottom_b, top_b) - bottom_b): a fixed point,
+  // a contraction since the boxes cover less than the tank.
+  double level = volume / area;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    double displaced = 0;
+    for (std::size_t b = 0; b < world.bodyCount(); ++b) {
+      const Vec3 size = std::get<coupling::BoxShape>(world.definition(b).shape).size;
+      const double low = bottom(instance, b);
+      displaced += double(size.x() * size.y()) * std::clamp(level - low, 0.0, double(size.z()));
+    }
+    level = (volume + displaced) / area;
+  }
+  return level;
 }
 
 ProbeSet FloatingBoxScene::probes(const SceneInstance& instance) const {
@@ -66,6 +92,17 @@ SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const 
     std::snprintf(text, sizeof(text), " %.4f m (tilt %.1f deg)", d, tilt);
     drafts += text;
   }
+  // The same drafts against the level the fluid's volume implies.
+  const double volumeLevel = levelFromFluidVolume(instance);
+  double worstByVolume = 0;
+  for (std::size_t b = 0; b < world.bodyCount(); ++b) {
+    const double d = volumeLevel - bottom(instance, b);
+    v.json["draft_by_fluid_volume"].push_back(d);
+    worstByVolume = std::max(worstByVolume, std::abs(d - expected));
+  }
+  v.json["water_level_probe"] = waterLevel(instance);
+  v.json["water_level_by_fluid_volume"] = volumeLevel;
+  v.json["worst_draft_error_by_fluid_volume"] = worstByVolume;
   // A draft read while a box still moves is not its equilibrium.
   double fastest = 0;
   for (std::size_t b = 0; b < world.bodyCount(); ++b)
@@ -77,9 +114,11 @@ SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const 
   v.json["fastest_box_speed"] = fastest;
   v.json["settled"] = settled;
   v.json["coupling_seconds"] = instance.couplingSeconds();
-  char text[200];
-  std::snprintf(text, sizeof(text), " vs Archimedes %.4f m at t = %.3g s, %s (fastest box %.3f m/s); coupling %.2f s",
-                expected, instance.simulation().time(), settled ? "settled" : "NOT settled", fastest,
+  char text[240];
+  std::snprintf(text, sizeof(text),
+                " vs Archimedes %.4f m at t = %.3g s, %s (fastest box %.3f m/s); worst by the fluid's volume %.4f m; "
+                "coupling %.2f s",
+                expected, instance.simulation().time(), settled ? "settled" : "NOT settled", fastest, worstByVolume,
                 instance.couplingSeconds());
   v.lines.push_back(drafts + text);
   return v;

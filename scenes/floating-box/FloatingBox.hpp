@@ -44,6 +44,12 @@ class FloatingBoxScene final : public Scene {
   /// draft: the level minus the lowest point of the box.
   double waterLevel(const SceneInstance& instance) const;
   double draft(const SceneInstance& instance, std::size_t box) const;
+  /// The lowest point of a box [m].
+  double bottom(const SceneInstance& instance, std::size_t box) const;
+  /// The level [m] the fluid's own volume (its mass over rho0) gives in the tank
+  /// around the boxes, each taken upright with its footprint: an estimate of
+  /// the level that does not depend on where the probe stands.
+  double levelFromFluidVolume(const SceneInstance& instance) const;
 
  private:
   std::vector<Vec3> centresAt(Real dx) const;

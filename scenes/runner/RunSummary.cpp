@@ -58,6 +58,11 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
   j["stiffness"] = c.stiffness;
   j["alpha"] = c.alpha;
   j["viscosity"] = p.viscosity;
+  // The flow's Reynolds number with the model's viscosity (U H / nu) and that
+  // viscosity against water's 1.0e-6 m^2/s: how far the model is from water.
+  constexpr double kWaterViscosity = 1.0e-6;  // [m^2/s] at 20 C
+  j["reynolds_number"] = double(c.scales.speedValue()) * double(c.scales.height) / double(p.viscosity);
+  j["viscosity_over_water"] = double(p.viscosity) / kWaterViscosity;
   j["cfl"] = c.cfl();
   j["force_factor"] = p.timeStep.force;
   j["viscous_factor"] = p.timeStep.viscous;

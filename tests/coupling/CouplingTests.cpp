@@ -105,6 +105,33 @@ RunSettings coarseTank(double dx = 0.04) {
 
 using Floating = SceneUnderTest<FloatingBoxScene>;
 
+TEST(WaterLevelFromFluidVolume, IsTheStillDepthAndRisesByWhatAHeldBoxDisplaces) {
+  // Given still water 0.3 m deep in a 0.6 x 0.6 m tank, dx = 0.03 m, and a
+  // 0.3 x 0.3 x 0.12 m box held well above it
+  FloatingBoxScene dry;
+  dry.tank = Vec3d(0.6, 0.6, 0.6);
+  dry.waterDepth = 0.3;
+  dry.boxSize = Vec3d(0.3, 0.3, 0.12);
+  dry.boxZ = 0.5;
+  dry.hold = true;
+  auto above = buildScene(dry, coarseTank(0.03));
+  // Then the fluid's mass over rho0 spread over the tank is the depth built
+  const double depth = double(above->scene.realizedWaterDepth());
+  EXPECT_NEAR(above->scene.levelFromFluidVolume(*above->instance), depth, 1e-9 + 1e-6 * depth);
+  // And given the same box held with its bottom 0.06 m below that surface,
+  // the water it occupies removed with the lattice cells within dx/2 of its
+  // faces, the level counts the box's volume under it back: it lies between
+  // the depth and the depth less one dx shell over the wetted faces (0.162
+  // m^2), spread over the free surface (0.36 - 0.09 m^2)
+  FloatingBoxScene wet = dry;
+  wet.boxZ = depth;
+  auto in = buildScene(wet, coarseTank(0.03));
+  EXPECT_NEAR(in->scene.bottom(*in->instance, 0), depth - 0.06, 1e-6);
+  const double level = in->scene.levelFromFluidVolume(*in->instance);
+  EXPECT_LE(level, depth + 1e-6);
+  EXPECT_GE(level, depth - 0.03 * 0.162 / 0.27);
+}
+
 TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
   // Given a box held fixed in the middle of still water, dx = 0.02 m
   FloatingBoxScene held;
