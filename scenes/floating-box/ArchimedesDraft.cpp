@@ -8,6 +8,7 @@
 
 #include "FloatingBox.hpp"
 #include "SceneInstance.hpp"
+#include "SceneRunner.hpp"
 
 namespace sph::scenes {
 
@@ -68,15 +69,50 @@ ProbeSet FloatingBoxScene::probes(const SceneInstance& instance) const {
   probes.interval = 0.01;
   const std::size_t count = instance.world()->bodyCount();
   for (std::size_t b = 0; b < count; ++b) probes.columns.push_back("draft_" + std::to_string(b) + "_m");
+  // Held boxes: the fluid's vertical force on each, for the load against
+  // rho0 g V_submerged.
+  for (std::size_t b = 0; hold && b < count; ++b) probes.columns.push_back("fz_" + std::to_string(b) + "_N");
   probes.sample = [this, &instance, count](const FluidSampler&) {
     std::vector<double> values{waterLevel(instance)};
     for (std::size_t b = 0; b < count; ++b) values.push_back(draft(instance, b));
+    for (std::size_t b = 0; hold && b < count; ++b)
+      values.push_back(double(instance.simulation().bodies().force(std::uint32_t(b)).z()));
     return values;
   };
   return probes;
 }
 
-SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const SceneReport&) const {
+/// Held boxes: the fluid's mean vertical force over the second half of the
+/// run against rho0 g times the volume under the level the fluid's mass
+/// implies (the box taken upright).
+nlohmann::json FloatingBoxScene::heldLoads(const SceneInstance& instance, const SceneReport& report) const {
+  const coupling::RigidBodyWorld& world = *instance.world();
+  const Simulation& sim = instance.simulation();
+  const double level = levelFromFluidVolume(instance);
+  const double rhoG = double(sim.parameters().restDensity) * double(-sim.parameters().gravity.z());
+  const std::size_t count = world.bodyCount();
+  nlohmann::json loads;
+  for (std::size_t b = 0; b < count; ++b) {
+    const std::size_t column = 1 + 1 + count + b;  // time, level, drafts, forces
+    double sum = 0;
+    std::size_t n = 0;
+    for (const auto& row : report.probeRows)
+      if (row[0] > 0.5 * sim.time() && column < row.size()) sum += row[column], ++n;
+    const Vec3 size = std::get<coupling::BoxShape>(world.definition(b).shape).size;
+    const double submerged =
+        double(size.x() * size.y()) * std::clamp(level - bottom(instance, b), 0.0, double(size.z()));
+    const double expected = rhoG * submerged;
+    const double mean = n > 0 ? sum / double(n) : 0.0;
+    loads.push_back({{"mean_force_z_N", mean},
+                     {"rho0_g_v_submerged_N", expected},
+                     {"error", expected > 0 ? mean / expected - 1 : 0.0},
+                     {"samples", n}});
+  }
+  return loads;
+}
+
+SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const SceneReport& report) const {
+  if (hold) return validateHeld(instance, report);
   const coupling::RigidBodyWorld& world = *instance.world();
   const double expected = boxDensity / double(instance.simulation().parameters().restDensity) * boxSize.z();
   SceneValidation v;
@@ -121,6 +157,23 @@ SceneValidation FloatingBoxScene::validate(const SceneInstance& instance, const 
                 expected, instance.simulation().time(), settled ? "settled" : "NOT settled", fastest, worstByVolume,
                 instance.couplingSeconds());
   v.lines.push_back(drafts + text);
+  return v;
+}
+
+SceneValidation FloatingBoxScene::validateHeld(const SceneInstance& instance, const SceneReport& report) const {
+  SceneValidation v;
+  v.json["held_loads"] = heldLoads(instance, report);
+  std::string line = "held (mean over the second half of the run):";
+  std::size_t box = 0;
+  for (const auto& load : v.json["held_loads"]) {
+    char text[160];
+    std::snprintf(text, sizeof(text), " box %zu: fluid's force %.2f N vs rho0 g V %.2f N (%+.2f %%);", box++,
+                  load["mean_force_z_N"].get<double>(), load["rho0_g_v_submerged_N"].get<double>(),
+                  100 * load["error"].get<double>());
+    line += text;
+  }
+  line.pop_back();
+  v.lines.push_back(line);
   return v;
 }
 

@@ -50,10 +50,14 @@ class FloatingBoxScene final : public Scene {
   /// around the boxes, each taken upright with its footprint: an estimate of
   /// the level that does not depend on where the probe stands.
   double levelFromFluidVolume(const SceneInstance& instance) const;
+  /// --hold: each box's mean vertical load over the second half of the run
+  /// against rho0 g V_submerged (run.json "held_loads").
+  nlohmann::json heldLoads(const SceneInstance& instance, const SceneReport& report) const;
 
  private:
   std::vector<Vec3> centresAt(Real dx) const;
   Real impactSpeed(const std::vector<Vec3>& centres) const;
+  SceneValidation validateHeld(const SceneInstance& instance, const SceneReport& report) const;
   Aabb m_inner;
   Real m_depth = 0;
 };

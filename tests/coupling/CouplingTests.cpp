@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "FloatingBox.hpp"
+#include "SceneRunner.hpp"
 #include "SceneUnderTest.hpp"
 #include "sph/BoxSampling.hpp"
 #include "sph/coupling/BodySampling.hpp"
@@ -130,6 +131,32 @@ TEST(WaterLevelFromFluidVolume, IsTheStillDepthAndRisesByWhatAHeldBoxDisplaces) 
   const double level = in->scene.levelFromFluidVolume(*in->instance);
   EXPECT_LE(level, depth + 1e-6);
   EXPECT_GE(level, depth - 0.03 * 0.162 / 0.27);
+}
+
+TEST(HeldBoxReport, GivesTheMeanLoadAgainstRho0GV) {
+  // Given the held box of SubmergedBox below, run as a scene (its probes
+  // sample the fluid's force on the box every 10 ms)
+  FloatingBoxScene held;
+  held.tank = Vec3d(0.6, 0.6, 0.5);
+  held.waterDepth = 0.4;
+  held.boxSize = Vec3d(0.3, 0.3, 0.12);
+  held.boxZ = 0.2;
+  held.hold = true;
+  RunSettings run = coarseTank(0.02);
+  run.alpha = 1;
+  auto scene = buildScene(held, run);
+  const SceneReport report = runWithoutOutput(scene->scene, *scene->instance, 1.5);
+  ASSERT_FALSE(report.failure.has_value());
+  // Then the report's load is the mean over the second half (75 rows) and
+  // meets Archimedes as SubmergedBox does, within 3 %; the box is wholly
+  // under the level
+  const nlohmann::json loads = scene->scene.heldLoads(*scene->instance, report);
+  ASSERT_EQ(loads.size(), 1u);
+  EXPECT_GE(loads[0]["samples"].get<int>(), 70);
+  const double buoyancy = 1000.0 * 9.81 * 0.3 * 0.3 * 0.12;
+  EXPECT_NEAR(loads[0]["rho0_g_v_submerged_N"].get<double>(), buoyancy, 1e-3 * buoyancy);
+  EXPECT_NEAR(loads[0]["mean_force_z_N"].get<double>(), buoyancy, 0.03 * buoyancy);
+  EXPECT_LT(std::abs(loads[0]["error"].get<double>()), 0.03);
 }
 
 TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
