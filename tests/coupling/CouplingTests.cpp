@@ -133,9 +133,9 @@ TEST(WaterLevelFromFluidVolume, IsTheStillDepthAndRisesByWhatAHeldBoxDisplaces) 
   EXPECT_GE(level, depth - 0.03 * 0.162 / 0.27);
 }
 
-TEST(HeldBoxReport, GivesTheMeanLoadAgainstRho0GV) {
-  // Given the held box of SubmergedBox below, run as a scene (its probes
-  // sample the fluid's force on the box every 10 ms)
+/// A 0.3 x 0.3 x 0.12 m box held at mid-depth in 0.4 m of still water in a
+/// 0.6 x 0.6 m tank, dx = 0.02 m, alpha 1 (still water: settle fast).
+std::unique_ptr<Floating> heldBoxInStillWater() {
   FloatingBoxScene held;
   held.tank = Vec3d(0.6, 0.6, 0.5);
   held.waterDepth = 0.4;
@@ -144,7 +144,13 @@ TEST(HeldBoxReport, GivesTheMeanLoadAgainstRho0GV) {
   held.hold = true;
   RunSettings run = coarseTank(0.02);
   run.alpha = 1;
-  auto scene = buildScene(held, run);
+  return buildScene(held, run);
+}
+
+TEST(HeldBoxReport, GivesTheMeanLoadAgainstRho0GV) {
+  // Given the held box of SubmergedBox below, run as a scene (its probes
+  // sample the fluid's force on the box every 10 ms)
+  auto scene = heldBoxInStillWater();
   const SceneReport report = runWithoutOutput(scene->scene, *scene->instance, 1.5);
   ASSERT_FALSE(report.failure.has_value());
   // Then the report's load is the mean over the second half (75 rows) and
@@ -161,15 +167,7 @@ TEST(HeldBoxReport, GivesTheMeanLoadAgainstRho0GV) {
 
 TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
   // Given a box held fixed in the middle of still water, dx = 0.02 m
-  FloatingBoxScene held;
-  held.tank = Vec3d(0.6, 0.6, 0.5);
-  held.waterDepth = 0.4;
-  held.boxSize = Vec3d(0.3, 0.3, 0.12);
-  held.boxZ = 0.2;
-  held.hold = true;
-  RunSettings run = coarseTank(0.02);
-  run.alpha = 1;  // still water: settle fast
-  auto scene = buildScene(held, run);
+  auto scene = heldBoxInStillWater();
   Simulation& sim = scene->simulation();
   // When the water settles for 1 s, then averaging the next 0.5 s
   Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
