@@ -6,6 +6,7 @@ add_library(sph
   src/Neighborhood.cpp
   src/ZOrder.cpp
   src/BoxSampling.cpp
+  src/ContinuityDensity.cpp
   src/Simulation.cpp
   src/StepPipeline.cpp
   src/BlowUpGuard.cpp

@@ -28,6 +28,7 @@ sph_test_suite(unit_tests unit
   unit/CheckpointTests.cpp
   unit/WallLawTests.cpp
   unit/PipelineTests.cpp
+  unit/DensityDiffusionTests.cpp
 )
 target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid

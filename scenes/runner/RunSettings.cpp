@@ -26,6 +26,8 @@ std::string solverHelp() {
 constexpr std::array<std::string_view, 3> kEosChoices{"tait", "linear", "classic"};
 constexpr std::array<std::string_view, 3> kKernelChoices{"cubic", "wendland", "muller"};
 constexpr std::array<std::string_view, 2> kPressureForceChoices{"monaghan1992", "muller2003"};
+constexpr std::array<std::string_view, 2> kDensityEquationChoices{"summation", "continuity"};
+constexpr std::array<std::string_view, 3> kDensityDiffusionChoices{"none", "molteni2009", "fourtakas2019"};
 constexpr std::array<std::string_view, 2> kWallFrictionChoices{"law-of-the-wall", "free-slip"};
 
 }  // namespace
@@ -48,6 +50,17 @@ void RunSettings::declare(SettingVisitor& v) {
             "wcsph's pressure force: monaghan1992 (symmetric, consistent) or muller2003 (the seed's (p_i + p_j) / 2 "
             "form: twice the hydrostatic pressure in still water)"},
            kPressureForceChoices);
+  v.choice(densityEquation,
+           {"--density-equation", "",
+            "wcsph's density: summation (sum_j m W_ij, from the positions) or continuity (D rho / Dt integrated "
+            "with the velocity, as DualSPHysics)"},
+           kDensityEquationChoices);
+  v.choice(densityDiffusion,
+           {"--density-diffusion", "",
+            "diffusive term of the continuity equation (delta-SPH): none, molteni2009 or fourtakas2019 (without the "
+            "hydrostatic part: still water stays still)"},
+           kDensityDiffusionChoices);
+  v.number(delta, {"--delta", "", "delta of the density diffusion, [0, 1]; default 0.1"}, closedRange(0, 1));
   v.number(targetDensityError,
            {"--target-density-error", "",
             "density error the automatic parameters aim at: WCSPH's speed of sound c0 = max(U, sqrt(g H)) / "
@@ -104,6 +117,15 @@ void RunSettings::declare(SettingVisitor& v) {
                        K::Run});
 }
 
+DensitySettings RunSettings::densitySettings() const {
+  DensitySettings d;
+  d.evolution = densityEquation == "continuity" ? DensityEvolution::Continuity : DensityEvolution::Summation;
+  if (densityDiffusion == "molteni2009") d.diffusion = DensityDiffusion::Molteni2009;
+  if (densityDiffusion == "fourtakas2019") d.diffusion = DensityDiffusion::Fourtakas2019;
+  if (delta) d.delta = Real(*delta);
+  return d;
+}
+
 ParameterOverrides RunSettings::overrides() const {
   auto real = [](const std::optional<double>& x) { return x ? std::optional<Real>(Real(*x)) : std::nullopt; };
   ParameterOverrides o;
@@ -138,7 +160,13 @@ std::string checkRunSettings(const RunSettings& run, const std::function<bool(st
              run.solver + " (no EOS)";
     if (given("--eos")) return "--eos has no effect with --solver " + run.solver + " (no EOS)";
     if (given("--pressure-force")) return "--pressure-force has no effect with --solver " + run.solver;
+    if (run.densityEquation == "continuity")
+      return "--density-equation continuity is wcsph's: --solver " + run.solver + " sums the density";
   }
+  if (run.densityDiffusion != "none" && run.densityEquation != "continuity")
+    return "--density-diffusion is a term of the continuity equation: it needs --density-equation continuity";
+  if (run.delta && run.densityDiffusion == "none")
+    return "--delta is the density diffusion's: it needs --density-diffusion molteni2009|fourtakas2019";
   if (!solver->traits.iterative && (run.densityTolerance || run.divergenceTolerance))
     return std::string(run.densityTolerance ? "--density-tolerance" : "--divergence-tolerance") +
            " is an iterative solver's: it needs --solver dfsph";

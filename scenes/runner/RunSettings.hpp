@@ -3,7 +3,8 @@
 /// changes the defaults it needs (Scene::applyDefaults) before they are bound
 /// to the command line, so --help shows the scene's own.
 ///
-///   physics       --dx --solver --eos --kernel --target-density-error and the
+///   physics       --dx --solver --eos --kernel --target-density-error
+///                 --pressure-force --density-equation --density-diffusion --delta and the
 ///                 overrides of the automatic parameters (sph/ParameterChoice.hpp):
 ///                 --sound-speed --stiffness --cfl --viscosity --alpha
 ///                 --density-tolerance --divergence-tolerance --wall-friction
@@ -30,6 +31,9 @@ struct RunSettings {
   std::string eos = "tait";       ///< --eos tait|linear (the weakly compressible solver's; classic = linear)
   std::string kernel = "cubic";   ///< --kernel cubic|wendland|muller
   std::string pressureForce = "monaghan1992";    ///< --pressure-force monaghan1992|muller2003 (wcsph)
+  std::string densityEquation = "summation";     ///< --density-equation summation|continuity (wcsph)
+  std::string densityDiffusion = "none";         ///< --density-diffusion none|molteni2009|fourtakas2019
+  std::optional<double> delta;                   ///< --delta, the diffusion's delta; default 0.1
   double targetDensityError = 0.01;              ///< --target-density-error, (0, 0.2]
   std::optional<double> soundSpeed;              ///< --sound-speed [m/s]
   std::optional<double> stiffness;               ///< --stiffness [m^2/s^2] (linear EOS)
@@ -70,6 +74,8 @@ struct RunSettings {
   PressureForce pressureForceChoice() const {
     return pressureForce == "muller2003" ? PressureForce::Muller2003 : PressureForce::Monaghan1992;
   }
+  /// The density settings the flags name (--density-equation, --density-diffusion, --delta).
+  DensitySettings densitySettings() const;
   /// The hand-set values of the automatic parameters; the wall law unless
   /// --wall-friction free-slip.
   ParameterOverrides overrides() const;

@@ -18,6 +18,7 @@ ParameterChoice chooseFor(const SceneLayout& layout, const Scene& scene, const R
   FluidParameters base;
   base.kernel = run.kernelChoice();
   base.pressureForce = run.pressureForceChoice();
+  base.density = run.densitySettings();
   base.boundary.wallViscosity = layout.wallViscosity;
   FlowScales scales;
   scales.particleSpacing = Real(run.particleSpacing);

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/ContinuityDensity.hpp"
 #include "sph/ZOrder.hpp"
+#include "sph/solvers/PressureSolver.hpp"
 
 namespace sph {
 
@@ -35,6 +37,13 @@ void validate(const FluidParameters& p) {
   require(d.minIterations >= 0 && d.maxIterations >= std::max(d.minIterations, 1),
           "DFSPH iterations: need 0 <= min <= max, max >= 1");
   require(d.warmStart >= 0 && d.warmStart <= 1, "DFSPH warm start must lie in [0, 1]");
+  const DensitySettings& density = p.density;
+  require(density.delta >= 0 && density.delta <= 1, "the density diffusion's delta must lie in [0, 1]");
+  require(density.evolution == DensityEvolution::Continuity || density.diffusion == DensityDiffusion::None,
+          "density diffusion is a term of the continuity equation: it needs the continuity density");
+  const SolverEntry* solver = findSolver(p.solver);
+  require(density.evolution == DensityEvolution::Summation || !solver || solver->traits.hasSoundSpeed,
+          "the continuity density is the weakly compressible solver's (--solver " + p.solver + " sums it)");
 }
 
 std::optional<GuardViolation> runSolverPressure(StepContext& ctx) {
@@ -66,6 +75,8 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
       m_solver(makeSolver(m_fluid.store(), parameters)),
       m_boundary(makeBoundaryModel(std::move(walls), std::move(bodies), parameters, m_kernels)) {
   require(!fluidPositions.empty(), "the scene has no fluid particles");
+  if (parameters.density.evolution == DensityEvolution::Continuity)
+    m_densityRate = m_fluid.store().addField<Real>("density_rate", Real(0));
   m_fluid.store().append(fluidPositions.size());
   std::copy(fluidPositions.begin(), fluidPositions.end(), m_fluid.positions().begin());
   m_pipeline = buildPipeline();
@@ -77,7 +88,13 @@ StepPipeline Simulation::buildPipeline() const {
   // acceleration, rho density, p pressure, and the solver's own fields.
   StepPipeline stages;
   stages.push_back({"neighbours", Phase::NeighborSearch, {"position"}, {"neighbours"}, {}, &neighboursStage});
-  stages.push_back({"density", Phase::Density, {"position", "neighbours"}, {"density"}, {"position"}, &densityStage});
+  const bool continuity = m_parameters.density.evolution == DensityEvolution::Continuity;
+  // The continuity density is integrated after the kick (stage "continuity"):
+  // here only its range is checked.
+  if (continuity)
+    stages.push_back({"density", Phase::Density, {"density"}, {}, {}, &densityRangeStage});
+  else
+    stages.push_back({"density", Phase::Density, {"position", "neighbours"}, {"density"}, {"position"}, &densityStage});
   const PressureSolver::StageFields pressure = m_solver->pressureFields();
   stages.push_back({"pressure",
                     Phase::Pressure,
@@ -108,6 +125,13 @@ StepPipeline Simulation::buildPipeline() const {
                       solve.neighbourReads,
                       &runSolverSolve});
   }
+  if (continuity)
+    stages.push_back({"continuity",
+                      Phase::Density,
+                      {"position", "velocity", "density", "neighbours", "dt"},
+                      {"density"},
+                      {"position", "velocity", "density"},
+                      &continuityStage});
   stages.push_back({"drift", Phase::Integration, {"velocity", "dt"}, {"position"}, {}, &driftStage});
   if (!bodies().empty())
     stages.push_back({"body loads", Phase::BoundaryForces, {"boundary forces"}, {"body loads"}, {}, &bodyLoadsStage});
@@ -218,6 +242,20 @@ std::optional<GuardViolation> Simulation::kickStage(StepContext& ctx) {
   const Vec3* a = ctx.fluid.accelerations().data();
   const Real dt = ctx.dt;
   ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { v[i] += dt * a[i]; });
+  return std::nullopt;
+}
+
+std::optional<GuardViolation> Simulation::densityRangeStage(StepContext& ctx) {
+  return checkDensity(ctx.simulation.m_guard, ctx.parameters.restDensity, ctx.fluid.densities(), ctx.fluid.ids(),
+                      ctx.executor);
+}
+
+std::optional<GuardViolation> Simulation::continuityStage(StepContext& ctx) {
+  const auto rate = ctx.fluid.store().get(ctx.simulation.m_densityRate);
+  computeContinuityRate(ctx, rate);
+  Real* rho = ctx.fluid.densities().data();
+  const Real dt = ctx.dt;
+  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { rho[i] += dt * rate[i]; });
   return std::nullopt;
 }
 

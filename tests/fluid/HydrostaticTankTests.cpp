@@ -79,6 +79,39 @@ TEST(StillWaterTait, HoldsTheHydrostaticPressureAndSettles) {
   expectKineticEnergyDecays(w.run, endTime);
 }
 
+TEST(StillWaterContinuityDiffusion, StaysHydrostaticWithLittleViscosity) {
+  // Given the same tank with the continuity density and Fourtakas et al.
+  // 2019's density diffusion, and a tenth of the viscosity (alpha 0.1): the
+  // diffusion, not the viscosity, is to keep the noise down
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.densityEquation = "continuity";
+  run.densityDiffusion = "fourtakas2019";
+  run.alpha = 0.1;
+  const double endTime = 1.5;
+  const StillWater w = settle(HydrostaticTankScene{}, run, endTime);
+  const double depth = w.tank->scene.waterDepth();
+  ASSERT_FALSE(w.run.failure.has_value()) << w.run.failure->message;
+  const double expected = w.run.expectedBottomPressure;
+  const HydrostaticSample& mean = w.run.mean;
+  // Then still water carries rho0 g H on the floor and in its own pressure
+  // field, with the hydrostatic gradient, at the compression of a hydrostatic
+  // column (mean g H / (2 c0^2), none of it above 1.5 g H / c0^2)
+  EXPECT_NEAR(mean.floorPressure, expected, 0.02 * expected);
+  EXPECT_NEAR(mean.fluidPressureAtFloor, expected, 0.02 * expected);
+  EXPECT_NEAR(mean.pressureGradient, -expected / depth, 0.03 * expected / depth);
+  const double c0 = w.tank->instance->parameterChoice().soundSpeed;
+  const double bound = 1.5 * 9.81 * depth / (c0 * c0);
+  EXPECT_LT(w.run.samples.back().densityError.max, bound);
+  EXPECT_NEAR(w.run.samples.back().densityError.mean, 0.5 * 9.81 * depth / (c0 * c0), 0.25 * 9.81 * depth / (c0 * c0));
+  // and the level stays where the water was poured: no particle rose above
+  // it by more than a spacing (the density follows the particles' spacing)
+  double top = 0;
+  for (const auto& x : w.simulation().positions()) top = std::max(top, double(x.z()));
+  EXPECT_LT(top, depth + run.particleSpacing);
+  expectConservedAndContained(w);
+  expectKineticEnergyDecays(w.run, endTime);
+}
+
 TEST(StillWaterClassic, StaysInTheTankAndSettles) {
   // Given the same tank, narrower, with the paper's classic EOS p = k (rho - rho0)
   HydrostaticTankScene narrow;

@@ -79,6 +79,26 @@ struct BoundarySettings {
   WallLaw wallLaw;  ///< off: no wall shear beyond wallViscosity
 };
 
+/// How the density of a fluid particle is found (Simulation.hpp's "density"
+/// stage, ContinuityDensity.hpp).
+///   Summation   rho_i = sum_j m W_ij + rho0 sum_b psi_b W_ib, from the
+///               positions alone (free surfaces read low: a truncated kernel)
+///   Continuity  D rho_i / Dt = sum_j m (v_i - v_j) . grad W_ij + the
+///               boundary's part, integrated with the velocity (Monaghan 1994);
+///               weakly compressible solvers only
+enum class DensityEvolution { Summation, Continuity };
+/// A diffusive term in the continuity equation, 2 delta h c0 sum_j psi_ij
+/// (x_j - x_i) . grad W_ij / r_ij^2 V_j (ContinuityDensity.hpp):
+///   Molteni2009    psi_ij = rho_j - rho_i (Molteni & Colagrossi 2009)
+///   Fourtakas2019  psi_ij = rho_j - rho_i minus its hydrostatic part
+///                  (Fourtakas et al. 2019): still water stays hydrostatic
+enum class DensityDiffusion { None, Molteni2009, Fourtakas2019 };
+struct DensitySettings {
+  DensityEvolution evolution = DensityEvolution::Summation;
+  DensityDiffusion diffusion = DensityDiffusion::None;
+  Real delta = Real(0.1);  ///< delta of the diffusive term, [0, 1]; 0.1 is the customary value
+};
+
 struct FluidParameters {
   Real restDensity = 1000;            ///< rho0 [kg/m^3]
   Real particleSpacing = Real(0.02);  ///< dx [m]; particle mass is rho0 dx^3
@@ -89,6 +109,7 @@ struct FluidParameters {
   /// sound also sets the wall repulsion's strength.
   EquationOfState eos = TaitEos{1000, 20};
   PressureForce pressureForce = PressureForce::Monaghan1992;  ///< weakly compressible solver
+  DensitySettings density;                                    ///< summation, or continuity with diffusion
   IncompressibleSettings incompressible;                      ///< DFSPH
   /// Kinematic viscosity nu [m^2/s] of Mueller et al. 2003's viscosity force
   /// (eq. 14) between fluid particles. 0 (and wall viscosity 0): no viscosity term.

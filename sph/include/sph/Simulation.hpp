@@ -7,6 +7,7 @@
 ///                   fluid grid and lists (Neighborhood.hpp)
 ///   density         rho_i = m W(0) + sum_j m W_ij                 -
 ///                           + rho0 sum_b psi_b W_ib; range check
+///                   (continuity: the range check only)
 ///   pressure        the solver's explicit part                    WCSPH: p = EOS(rho)
 ///                                                                 DFSPH: alpha, divergence solve
 ///   forces          a_i: gravity, viscosity, boundary terms,      its pressure form
@@ -14,6 +15,8 @@
 ///   reactions       the boundary's reaction to those forces       its pressure form
 ///   time step       CFL, force and viscosity limits               its signal speed
 ///   kick            v += dt a                                     -
+///   continuity      rho += dt D rho / Dt at (x^n, v^{n+1})        -
+///                   (DensityEvolution::Continuity only, ContinuityDensity.hpp)
 ///   pressure solve  implicit solvers only                         DFSPH: density solve
 ///   drift           x += dt v                                     -
 ///   body loads      each body's force and torque (bodies only)    -
@@ -130,6 +133,9 @@ class Simulation {
   static std::optional<GuardViolation> densityStage(StepContext& ctx);
   static std::optional<GuardViolation> timeStepStage(StepContext& ctx);
   static std::optional<GuardViolation> kickStage(StepContext& ctx);
+  // DensityEvolution::Continuity's density check and integration.
+  static std::optional<GuardViolation> densityRangeStage(StepContext& ctx);
+  static std::optional<GuardViolation> continuityStage(StepContext& ctx);
   static std::optional<GuardViolation> driftStage(StepContext& ctx);
   static std::optional<GuardViolation> bodyLoadsStage(StepContext& ctx);
   static std::optional<GuardViolation> guardStage(StepContext& ctx);
@@ -145,6 +151,7 @@ class Simulation {
   AnyBoundaryModel m_boundary;
   Neighborhood m_neighbors;
   StepPipeline m_pipeline;
+  FieldId<Real> m_densityRate;  ///< D rho / Dt (continuity only)
 
   double m_startEnergy = 0;
   std::size_t m_spilled = 0;

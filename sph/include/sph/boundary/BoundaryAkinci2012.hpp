@@ -9,7 +9,9 @@
 ///   7057-7075, doi:10.1016/j.jcp.2012.05.005.
 ///
 /// What it answers, stage by stage (BoundaryModel.hpp):
-///   density     sum_b psi_b W_ib                       Akinci eq. 6 (times rho0)
+///   density     sum_b psi_b W_ib                       Akinci eq. 6 (times rho0),
+///               or its rate sum_b rho0 psi_b (v_i - v_b) . grad W_ib (the
+///               continuity equation's boundary part: the summation's time derivative)
 ///   pressure    the wall's pressure p_b on fluid particle i, mirrored from
 ///               p_i and extrapolated along gravity, p_b = max(0, p_i +
 ///               rho_i g . (x_b - x_i)) (Adami eq. 27's gravity term); the
@@ -121,6 +123,12 @@ class BoundaryAkinci2012 {
   template <class Kernels>
   [[gnu::always_inline]] Real densitySum(const Views& views, std::size_t i, Vec3 xi, const Kernels& kernels,
                                          const Neighborhood& neighbors) const;
+
+  /// sum_b rho0 psi_b (v_i - v_b) . grad W_ib [kg/m^3/s]: the boundary's part
+  /// of D rho_i / Dt, the time derivative of rho0 densitySum at fixed psi.
+  template <class Kernels>
+  [[gnu::always_inline]] Real continuityRate(const Views& views, std::size_t i, Vec3 xi, Vec3 vi,
+                                             const Kernels& kernels, const Neighborhood& neighbors) const;
 
   // --- forces -----------------------------------------------------------
   /// The boundary terms on fluid particle i (see ForceTerms). `term` is the
@@ -235,6 +243,24 @@ inline Real BoundaryAkinci2012::densitySum(const Views& views, std::size_t i, Ve
     for (const std::uint32_t b : list->of(i)) sum += set.psi[b] * w.value((xi - set.x[b]).norm());
   }
   return sum;
+}
+
+template <class Kernels>
+inline Real BoundaryAkinci2012::continuityRate(const Views& views, std::size_t i, Vec3 xi, Vec3 vi,
+                                               const Kernels& kernels, const Neighborhood& neighbors) const {
+  const auto& gradW = kernels.gradient;
+  Real sum = 0;
+  for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
+    const NeighborList* list = neighbors.boundary(s);
+    if (!list) continue;
+    const SetView& set = views[s];
+    for (const std::uint32_t b : list->of(i)) {
+      const Vec3 rib = xi - set.x[b];
+      const Vec3 relative = set.v ? Vec3(vi - set.v[b]) : vi;
+      sum += set.psi[b] * relative.dot(gradW.gradient(rib, rib.norm()));
+    }
+  }
+  return m_restDensity * sum;
 }
 
 template <bool kViscous, class Term, class Repulsion, class Kernels>

@@ -8,6 +8,7 @@
 ///   stage          member                what it gives
 ///   neighbours     updateNeighbors       fluid -> boundary lists (Neighborhood)
 ///   density        densitySum            sum_b psi_b W_ib
+///                  continuityRate        sum_b rho0 psi_b (v_i - v_b) . grad W_ib
 ///   forces         forceTerms,           the wall's pressure term for the
 ///                  applyWallLaw          solver's pressure form, friction,
 ///                                        repulsion, the law of the wall
@@ -56,6 +57,7 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
   cmodel.updateNeighbors(x, scalar, executor, neighbors);
   { cmodel.maxSpeedSquared(executor) } -> std::same_as<double>;
   { cmodel.densitySum(views, i, vector, kernels, neighbors) } -> std::same_as<Real>;
+  { cmodel.continuityRate(views, i, vector, vector, kernels, neighbors) } -> std::same_as<Real>;
   model.beginForces(i);
   {
     cmodel.template forceTerms<true>(views, i, vector, vector, scalar, scalar, detail::ProbePressureForm{}, repulsion,
