@@ -95,13 +95,24 @@ SceneLayout DamBreakOnObstacleScene::layout(const RunSettings& run) {
   return layout;
 }
 
-ProbeSet DamBreakOnObstacleScene::probes(const SceneInstance&) const {
+ProbeSet DamBreakOnObstacleScene::probes(const SceneInstance& instance) const {
   ProbeSet set;
   set.interval = 1e-3;
+  auto hasPatch = [](const ProbePoint& probe) {
+    return probe.kind == ProbePoint::Kind::Pressure && !probe.faceNormal.isZero();
+  };
   for (const auto& probe : m_probes)
     set.columns.push_back(probe.name + (probe.kind == ProbePoint::Kind::Height ? "_m" : "_Pa"));
+  // Then, for each pressure probe on a face, the sensor patch's reading: the
+  // boundary particles' normal force over a square 2 dx wide, over its area.
+  for (const auto& probe : m_probes)
+    if (hasPatch(probe)) {
+      set.columns.push_back(probe.name + "_patch_Pa");
+      set.needsBoundaryForces = true;
+    }
   const Real top = m_inner.upper.z();
-  set.sample = [this, top](const FluidSampler& sampler) {
+  const Real halfWidth = instance.simulation().parameters().particleSpacing;
+  set.sample = [this, top, halfWidth, hasPatch](const FluidSampler& sampler) {
     std::vector<double> values;
     for (const auto& probe : m_probes) {
       if (probe.kind == ProbePoint::Kind::Height)
@@ -109,6 +120,9 @@ ProbeSet DamBreakOnObstacleScene::probes(const SceneInstance&) const {
       else
         values.push_back(sampler.pressure(probe.position).value_or(0.0));
     }
+    for (const auto& probe : m_probes)
+      if (hasPatch(probe))
+        values.push_back(sampler.wallPressure(probe.position, probe.faceNormal, halfWidth).value_or(0.0));
     return values;
   };
   return set;

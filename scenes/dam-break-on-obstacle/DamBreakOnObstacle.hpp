@@ -26,6 +26,10 @@ struct ProbePoint {
   std::string name;
   Kind kind = Kind::Height;
   Vec3 position = Vec3::Zero();  ///< height probes use x and y only
+  /// A pressure probe on a face: the face's normal into the fluid, for the
+  /// sensor-patch reading (FluidSampler::wallPressure) beside the point
+  /// value; zero: the point value only.
+  Vec3 faceNormal = Vec3::Zero();
 };
 
 class DamBreakOnObstacleScene final : public Scene {

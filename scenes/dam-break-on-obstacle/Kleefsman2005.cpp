@@ -36,7 +36,10 @@ struct Impact {
   std::optional<double> firstTime;  ///< first time the running mean exceeds 1000 Pa [s]
   double peak = 0;                  ///< [Pa]
   double peakTime = 0;              ///< [s]
+  std::optional<double> plateau;    ///< mean over 0.6-1.2 s [Pa] (the run reached 1.2 s)
 };
+
+constexpr double kPlateauFrom = 0.6, kPlateauTo = 1.2;
 
 Impact impactOf(const std::vector<std::vector<double>>& rows, std::size_t column) {
   Impact impact;
@@ -48,6 +51,14 @@ Impact impactOf(const std::vector<std::vector<double>>& rows, std::size_t column
       impact.peakTime = rows[k][0];
     }
   }
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& row : rows)
+    if (row[0] >= kPlateauFrom && row[0] <= kPlateauTo) {
+      sum += row[column];
+      ++n;
+    }
+  if (n > 0 && rows.back()[0] >= kPlateauTo) impact.plateau = sum / double(n);
   return impact;
 }
 
@@ -76,6 +87,11 @@ nlohmann::json impactJson(const Impact& simulated, const Impact& measured) {
   p1["simulated_peak_time_s"] = simulated.peakTime;
   p1["peak_error"] = measured.peak > 0 ? simulated.peak / measured.peak - 1 : 0.0;
   if (measured.firstTime && simulated.firstTime) p1["impact_time_error_s"] = *simulated.firstTime - *measured.firstTime;
+  if (measured.plateau && simulated.plateau) {
+    p1["measured_plateau_0.6_1.2s_pa"] = *measured.plateau;
+    p1["simulated_plateau_0.6_1.2s_pa"] = *simulated.plateau;
+    p1["plateau_error"] = *simulated.plateau / *measured.plateau - 1;
+  }
   return p1;
 }
 
@@ -89,16 +105,22 @@ std::string summaryLine(const nlohmann::json& validation) {
       std::snprintf(text, sizeof(text), " %s %.3f m", name.c_str(), value.get<double>());
       line += text;
     }
-  if (!validation.contains("P1")) return line + "; P1 n/a";
-  const auto& v = validation["P1"];
-  char impact[32] = "none";
-  if (!v["simulated_first_impact_s"].is_null())
-    std::snprintf(impact, sizeof(impact), "%.3f", v["simulated_first_impact_s"].get<double>());
-  char text[200];
-  std::snprintf(text, sizeof(text), "; P1 peak %.0f Pa (measured %.0f Pa), first impact %s s (measured %.3f s)",
-                v["simulated_peak_pa"].get<double>(), v["measured_peak_pa"].get<double>(), impact,
-                v["measured_first_impact_s"].get<double>());
-  return line + text;
+  for (const char* name : {"P1", "P1_patch"}) {
+    if (!validation.contains(name)) continue;
+    const auto& v = validation[name];
+    char impact[32] = "none", plateau[48] = "";
+    if (!v["simulated_first_impact_s"].is_null())
+      std::snprintf(impact, sizeof(impact), "%.3f", v["simulated_first_impact_s"].get<double>());
+    if (v.contains("simulated_plateau_0.6_1.2s_pa"))
+      std::snprintf(plateau, sizeof(plateau), ", plateau %.0f Pa (%.0f)",
+                    v["simulated_plateau_0.6_1.2s_pa"].get<double>(), v["measured_plateau_0.6_1.2s_pa"].get<double>());
+    char text[200];
+    std::snprintf(text, sizeof(text), "; %s peak %.0f Pa (measured %.0f), first impact %s s (%.3f)%s", name,
+                  v["simulated_peak_pa"].get<double>(), v["measured_peak_pa"].get<double>(), impact,
+                  v["measured_first_impact_s"].get<double>(), plateau);
+    line += text;
+  }
+  return validation.contains("P1") ? line : line + "; P1 n/a";
 }
 
 }  // namespace
@@ -111,9 +133,10 @@ std::vector<ProbePoint> spheric2Probes() {
                                     {"H4", K::Height, Vec3(2.638, 0.5, 0)}};
   const Real front = Real(0.8245), top = Real(0.161), y = Real(0.471);
   const Real heights[] = {Real(0.021), Real(0.061), Real(0.101), Real(0.141)};
-  for (int k = 0; k < 4; ++k) probes.push_back({"P" + std::to_string(k + 1), K::Pressure, Vec3(front, y, heights[k])});
   for (int k = 0; k < 4; ++k)
-    probes.push_back({"P" + std::to_string(k + 5), K::Pressure, Vec3(front - heights[k], y, top)});
+    probes.push_back({"P" + std::to_string(k + 1), K::Pressure, Vec3(front, y, heights[k]), Vec3::UnitX()});
+  for (int k = 0; k < 4; ++k)
+    probes.push_back({"P" + std::to_string(k + 5), K::Pressure, Vec3(front - heights[k], y, top), Vec3::UnitZ()});
   return probes;
 }
 
@@ -195,8 +218,16 @@ SceneValidation compareWithKleefsman2005(const std::vector<ProbePoint>& probes, 
     if (const auto rms = heightError(experiment, found->second, report, p + 1))
       v.json["height_rms_error_0_2s"][probes[p].name] = *rms;
   }
-  for (std::size_t p = 0; p < probes.size(); ++p)
-    if (probes[p].name == "P1") v.json["P1"] = impactJson(impactOf(report.probeRows, p + 1), impactOf(experiment, 1));
+  const Impact measuredP1 = impactOf(experiment, 1);
+  std::size_t patchColumn = probes.size() + 1;  // the patch readings follow the probes' columns
+  for (std::size_t p = 0; p < probes.size(); ++p) {
+    const bool patch = probes[p].kind == ProbePoint::Kind::Pressure && !probes[p].faceNormal.isZero();
+    if (probes[p].name == "P1") {
+      v.json["P1"] = impactJson(impactOf(report.probeRows, p + 1), measuredP1);
+      if (patch) v.json["P1_patch"] = impactJson(impactOf(report.probeRows, patchColumn), measuredP1);
+    }
+    if (patch) ++patchColumn;
+  }
   v.lines.push_back(summaryLine(v.json));
   return v;
 }

@@ -1,6 +1,9 @@
 #include "sph/FluidSampler.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace sph {
 
@@ -44,6 +47,37 @@ std::optional<double> FluidSampler::pressure(const Vec3& x) const {
       m_kernels);
   if (weights <= 0) return std::nullopt;
   return weighted / weights;
+}
+
+std::optional<double> FluidSampler::wallPressure(const Vec3& centre, const Vec3& normal, Real halfWidth) const {
+  const StaticBoundary& walls = m_simulation.boundary();
+  const auto forces = m_simulation.boundaryForces();
+  const auto xb = walls.positions();
+  if (forces.size() != xb.size() || xb.empty()) return std::nullopt;
+  const Vec3 n = normal.normalized();
+  const Real dx = m_simulation.parameters().particleSpacing;
+  std::size_t nearest = 0;
+  for (std::size_t b = 1; b < xb.size(); ++b)
+    if ((xb[b] - centre).squaredNorm() < (xb[nearest] - centre).squaredNorm()) nearest = b;
+  const std::uint32_t object = walls.objects()[nearest];
+  std::vector<std::size_t> patch;
+  for (std::size_t b = 0; b < xb.size(); ++b) {
+    if (walls.objects()[b] != object) continue;
+    const Vec3 d = xb[b] - centre;
+    const Real behind = -d.dot(n);
+    const Vec3 along = d + behind * n;
+    if (behind >= 0 && behind < dx && along.cwiseAbs().maxCoeff() <= halfWidth) patch.push_back(b);
+  }
+  if (patch.empty()) return std::nullopt;
+  double force = 0, area = 0;
+  for (const std::size_t b : patch) {
+    Real spacing = patch.size() == 1 ? dx : std::numeric_limits<Real>::infinity();  // a lone particle: dx
+    for (const std::size_t c : patch)
+      if (c != b) spacing = std::min(spacing, (xb[c] - xb[b]).norm());
+    force -= double(forces[b].dot(n));
+    area += double(spacing) * double(spacing);
+  }
+  return force / area;
 }
 
 double FluidSampler::waterHeight(Real x, Real y, Real zLow, Real zHigh) const {

@@ -23,6 +23,15 @@ class FluidSampler {
   double density(const Vec3& x) const;
   /// nullopt where no fluid particle is within the support radius.
   std::optional<double> pressure(const Vec3& x) const;
+  /// The wall pressure a flush-mounted sensor reads: the fluid's force on the
+  /// static boundary particles of one face patch, normal to the face, over
+  /// the patch's area, -sum_b F_b . n / sum_b s_b^2. The patch: the particles
+  /// of the boundary object nearest to `centre` that lie within one spacing
+  /// behind the face (n points into the fluid) and within `halfWidth` of
+  /// `centre` along the face; s_b, the spacing of the patch's lattice (its
+  /// nearest neighbour). Needs the boundary forces of this step
+  /// (Simulation::setRecordBoundaryForces); nullopt without them or a patch.
+  std::optional<double> wallPressure(const Vec3& centre, const Vec3& normal, Real halfWidth) const;
   /// Highest z in [zLow, zHigh] on the line (x, y) where density >= rho0 / 2,
   /// scanned downwards in steps of dx/4 and refined linearly; zLow if none.
   double waterHeight(Real x, Real y, Real zLow, Real zHigh) const;
