@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -101,6 +103,50 @@ TEST(DamBreakOnObstacle, FloodReachesTheObstacleAndNothingLeaks) {
   const Vec3 layer = Vec3::Constant(Real(0.5) * sim.parameters().particleSpacing);
   const Aabb walls{Vec3::Zero() - layer, Vec3(3.22, 1, 10) + layer};
   for (const auto& x : sim.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
+}
+
+/// The particle-scale pressure noise of the flood between `from` and `to`:
+/// the RMS over particles and sampled steps of p_i minus the kernel mean of
+/// the pressure at x_i (FluidSampler::pressure, a Shepard average), over
+/// rho0 g H. A smooth pressure field has none; a checkerboard has much.
+double pressureNoise(const RunSettings& run, double from, double to) {
+  auto flood = buildScene(DamBreakOnObstacleScene{}, run);
+  Simulation& sim = flood->simulation();
+  double sum = 0;
+  std::size_t n = 0;
+  while (sim.time() < to) {
+    const auto failure = sim.step();
+    if (failure) {
+      ADD_FAILURE() << failure->message;
+      return 0;
+    }
+    if (sim.time() < from || sim.stepCount() % 10 != 0) continue;
+    const FluidSampler sampler(sim);
+    const auto x = sim.positions();
+    const auto p = sim.pressures();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double smooth = sampler.pressure(x[i]).value_or(double(p[i]));
+      sum += (double(p[i]) - smooth) * (double(p[i]) - smooth);
+      ++n;
+    }
+  }
+  const double scale = 1000.0 * 9.81 * 0.55;
+  return n > 0 ? std::sqrt(sum / double(n)) / scale : 0.0;
+}
+
+TEST(DamBreakOnObstacle, DensityDiffusionDampsThePressureNoiseOfTheImpact) {
+  // Given the coarse flood with the continuity density, from the impact on
+  // the box (0.45 s) to 0.65 s, without and with Fourtakas et al.'s diffusion
+  RunSettings run = defaultRun<DamBreakOnObstacleScene>(2);
+  run.particleSpacing = 0.055;
+  run.densityEquation = "continuity";
+  const double plain = pressureNoise(run, 0.45, 0.65);
+  run.densityDiffusion = "fourtakas2019";
+  const double diffused = pressureNoise(run, 0.45, 0.65);
+  std::printf("pressure noise / (rho0 g H): continuity %.4f, with diffusion %.4f\n", plain, diffused);
+  // Then the diffusion takes out most of the particle-scale noise
+  EXPECT_GT(plain, 0);
+  EXPECT_LT(diffused, 0.5 * plain);
 }
 
 }  // namespace
