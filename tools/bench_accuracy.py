@@ -5,10 +5,12 @@ per case (error against wall time, log-log, one line per solver, points
 labelled with dx) and a Markdown table (printed, and saved as
 run-time-vs-error.md) with a line naming the machine.
 
-usage: tools/bench_accuracy.py [--quick] [--cases CASE ...] [--solvers SOLVER ...]
+usage: tools/bench_accuracy.py [--quick | --full] [--cases CASE ...] [--solvers SOLVER ...]
        [--dx DX ...] [--end-time SECONDS] [--threads 2] [--build build] [--out results/bench] [--timeout SECONDS]
        [--dry-run] [--estimate QUICK_CSV] [--plot-only]
 Cases: hydrostatic-tank, dam-break, dam-break-on-obstacle, floating-box.
+--full runs the finer resolutions of the cases that have them (SPHERIC Test 2
+at 0.55/15, /20 and /30: about an hour and a half on 2 cores with all three solvers).
 The scenes must be built (tools/dev bench builds them and runs this script).
 --plot-only redraws the PNGs and the table from an existing CSV in --out.
 PNGs need Debian's python3-vtk9 (and xvfb-run without a display); without
@@ -53,6 +55,12 @@ def obstacle_metrics(run):
         out["height_rms_mean_m"] = sum(heights.values()) / len(heights)
     if "P1" in v and v["P1"].get("measured_peak_pa", 0) > 0:
         out["p1_peak_error"] = abs(v["P1"]["peak_error"])
+    if "P1_patch" in v and v["P1_patch"].get("measured_peak_pa", 0) > 0:
+        out["p1_patch_peak_error"] = abs(v["P1_patch"]["peak_error"])
+        if "plateau_error" in v["P1_patch"]:
+            out["p1_patch_plateau_error"] = abs(v["P1_patch"]["plateau_error"])
+        if "impact_time_error_s" in v["P1_patch"]:
+            out["p1_impact_time_error_s"] = v["P1"].get("impact_time_error_s", v["P1_patch"]["impact_time_error_s"])
     return out
 
 
@@ -91,10 +99,13 @@ CASES = {
         # runaway-speed) before 1 s; 0.55/6, /10 and /12 ran 1 s with each solver.
         "dx": [SPHERIC / 10, SPHERIC / 12, SPHERIC / 15], "end": 2.0,
         "quick_dx": [SPHERIC / 6, SPHERIC / 10], "quick_end": 0.6,
+        # The benchmark's own resolution is 0.55/30 (108k fluid particles).
+        "full_dx": [SPHERIC / 15, SPHERIC / 20, SPHERIC / 30],
         "fps": 1, "metrics": obstacle_metrics,
-        "plots": ["height_rms_mean_m", "p1_peak_error"],
+        "plots": ["height_rms_mean_m", "p1_peak_error", "p1_patch_peak_error"],
         "labels": {"height_rms_mean_m": "mean height RMS error H1-H4 [m] (0-2 s, or the run)",
-                   "p1_peak_error": "|P1 peak error| (rel. to measured)"},
+                   "p1_peak_error": "|P1 peak error| (point probe, rel. to measured)",
+                   "p1_patch_peak_error": "|P1 peak error| (sensor patch, rel. to measured)"},
     },
     "floating-box": {
         "scene": "floating-box",
@@ -106,8 +117,8 @@ CASES = {
         "labels": {"draft_error": "|draft - Archimedes| / Archimedes"},
     },
 }
-METRICS = ["floor_pressure_error", "front_rms_error_Z", "height_rms_mean_m", "p1_peak_error", "draft_error",
-           "mean_density_error", "max_density_error"]
+METRICS = ["floor_pressure_error", "front_rms_error_Z", "height_rms_mean_m", "p1_peak_error", "p1_patch_peak_error",
+           "p1_patch_plateau_error", "p1_impact_time_error_s", "draft_error", "mean_density_error", "max_density_error"]
 COLUMNS = ["case", "solver", "dx", "fluid_particles", "steps", "simulated_time", "wall_seconds",
            "particle_updates_per_second", "status", "exit_code"] + METRICS + ["process_seconds", "threads"]
 CSV_NAME = "run-time-vs-error.csv"
@@ -215,6 +226,7 @@ def markdown_table(rows, header_line):
             if row.get(name, "") != "":
                 short = {"floor_pressure_error": "floor p", "front_rms_error_Z": "front RMS Z",
                          "height_rms_mean_m": "H1-4 RMS", "p1_peak_error": "P1 peak",
+                         "p1_patch_peak_error": "P1 patch peak",
                          "draft_error": "draft"}[name]
                 if name == "height_rms_mean_m":
                     errors.append(f"{short} {float(row[name]):.3f} m")
@@ -410,7 +422,9 @@ def estimate(plan, build, threads, quick_csv, out_dir):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="coarser resolutions and shorter end times (minutes)")
+    sets = parser.add_mutually_exclusive_group()
+    sets.add_argument("--quick", action="store_true", help="coarser resolutions and shorter end times (minutes)")
+    sets.add_argument("--full", action="store_true", help="the finer resolutions (SPHERIC to 0.55/30; hours)")
     parser.add_argument("--cases", nargs="+", choices=list(CASES), default=list(CASES))
     parser.add_argument("--solvers", nargs="+", choices=SOLVERS, default=SOLVERS)
     parser.add_argument("--dx", type=float, nargs="+", help="resolutions instead of the set's, for every case chosen")
@@ -425,8 +439,9 @@ def main():
     parser.add_argument("--plot-only", action="store_true", help="redraw PNGs and table from the CSV in --out")
     parser.add_argument("--in-plot-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    set_name = ("quick" if args.quick else "default") + (" (with --dx/--end-time)" if args.dx or args.end_time else "")
-    out_dir = pathlib.Path(args.out or ("results/bench/quick" if args.quick else "results/bench"))
+    set_name = ("quick" if args.quick else "full" if args.full else "default") + (" (with --dx/--end-time)" if args.dx or args.end_time else "")
+    out_dir = pathlib.Path(args.out or ("results/bench/quick" if args.quick else
+                                        "results/bench/full" if args.full else "results/bench"))
 
     if args.plot_only:
         if args.in_plot_child:
@@ -441,7 +456,7 @@ def main():
     for case in args.cases:
         c = CASES[case]
         end = args.end_time or (c["quick_end"] if args.quick else c["end"])
-        for dx in args.dx or (c["quick_dx"] if args.quick else c["dx"]):
+        for dx in args.dx or (c["quick_dx"] if args.quick else c.get("full_dx", c["dx"]) if args.full else c["dx"]):
             for solver in args.solvers:
                 plan.append((case, solver, dx, end, c["fps"]))
     if args.dry_run:

@@ -49,6 +49,22 @@ void expectConservedAndContained(const StillWater& w) {
   }
 }
 
+/// Still water's floor load and pressure field against rho0 g H (2 %), its
+/// pressure gradient (3 %) and its compression below 1.5 g H / c0^2; returns
+/// that bound.
+double expectHydrostatic(const StillWater& w) {
+  const double depth = w.tank->scene.waterDepth();
+  const double expected = w.run.expectedBottomPressure;  // rho0 g H
+  const HydrostaticSample& mean = w.run.mean;            // over the last 0.2 s
+  EXPECT_NEAR(mean.floorPressure, expected, 0.02 * expected);
+  EXPECT_NEAR(mean.fluidPressureAtFloor, expected, 0.02 * expected);
+  EXPECT_NEAR(mean.pressureGradient, -expected / depth, 0.03 * expected / depth);
+  const double c0 = w.tank->instance->parameterChoice().soundSpeed;
+  const double bound = 1.5 * 9.81 * depth / (c0 * c0);
+  EXPECT_LT(w.run.samples.back().densityError.max, bound);
+  return bound;
+}
+
 void expectKineticEnergyDecays(const HydrostaticRun& run, double endTime) {
   const double early = meanKineticEnergy(run, 0.25 * endTime, 0.5 * endTime);
   const double late = meanKineticEnergy(run, 0.75 * endTime, endTime + 1);
@@ -62,18 +78,10 @@ TEST(StillWaterTait, HoldsTheHydrostaticPressureAndSettles) {
   const double endTime = 1.2;
   // When it settles for 1.2 s
   const StillWater w = settle(HydrostaticTankScene{}, defaultRun<HydrostaticTankScene>(2), endTime);
-  const double depth = w.tank->scene.waterDepth();
   ASSERT_FALSE(w.run.failure.has_value()) << w.run.failure->message;
-  const double expected = w.run.expectedBottomPressure;  // rho0 g H
-  const HydrostaticSample& mean = w.run.mean;            // over the last 0.2 s
-  // Then the floor carries rho0 g H, and so does the fluid's own pressure field
-  EXPECT_NEAR(mean.floorPressure, expected, 0.02 * expected);
-  EXPECT_NEAR(mean.fluidPressureAtFloor, expected, 0.02 * expected);
-  EXPECT_NEAR(mean.pressureGradient, -expected / depth, 0.03 * expected / depth);
-  // and the compression stays below 1.5 g H / c0^2
-  const double c0 = w.tank->instance->parameterChoice().soundSpeed;
-  const double bound = 1.5 * 9.81 * depth / (c0 * c0);
-  EXPECT_LT(w.run.samples.back().densityError.max, bound);
+  // Then the floor carries rho0 g H, and so does the fluid's own pressure
+  // field, and the compression stays below 1.5 g H / c0^2
+  const double bound = expectHydrostatic(w);
   EXPECT_GT(w.run.samples.back().densityError.max, 0.3 * bound) << "no compression at all is not hydrostatic";
   expectConservedAndContained(w);
   expectKineticEnergyDecays(w.run, endTime);
@@ -91,18 +99,11 @@ TEST(StillWaterContinuityDiffusion, StaysHydrostaticWithLittleViscosity) {
   const StillWater w = settle(HydrostaticTankScene{}, run, endTime);
   const double depth = w.tank->scene.waterDepth();
   ASSERT_FALSE(w.run.failure.has_value()) << w.run.failure->message;
-  const double expected = w.run.expectedBottomPressure;
-  const HydrostaticSample& mean = w.run.mean;
   // Then still water carries rho0 g H on the floor and in its own pressure
   // field, with the hydrostatic gradient, at the compression of a hydrostatic
   // column (mean g H / (2 c0^2), none of it above 1.5 g H / c0^2)
-  EXPECT_NEAR(mean.floorPressure, expected, 0.02 * expected);
-  EXPECT_NEAR(mean.fluidPressureAtFloor, expected, 0.02 * expected);
-  EXPECT_NEAR(mean.pressureGradient, -expected / depth, 0.03 * expected / depth);
-  const double c0 = w.tank->instance->parameterChoice().soundSpeed;
-  const double bound = 1.5 * 9.81 * depth / (c0 * c0);
-  EXPECT_LT(w.run.samples.back().densityError.max, bound);
-  EXPECT_NEAR(w.run.samples.back().densityError.mean, 0.5 * 9.81 * depth / (c0 * c0), 0.25 * 9.81 * depth / (c0 * c0));
+  const double bound = expectHydrostatic(w);
+  EXPECT_NEAR(w.run.samples.back().densityError.mean, bound / 3, bound / 6);
   // and the level stays where the water was poured: no particle rose above
   // it by more than a spacing (the density follows the particles' spacing)
   double top = 0;
