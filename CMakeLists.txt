@@ -23,6 +23,13 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# MPI (libopenmpi-dev): the domain decomposition (sph/include/sph/parallel/),
+# on wherever MPI is found; the serial build needs none of it.
+find_package(MPI COMPONENTS CXX QUIET)
+option(SPH_WITH_MPI "Build the MPI domain decomposition (mpirun -np N build/scenes/<scene>)" ${MPI_CXX_FOUND})
+if(SPH_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

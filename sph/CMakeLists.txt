@@ -1,4 +1,4 @@
-# The fluid core: std, Eigen and OpenMP only; never Bullet, never VTK.
+# The fluid core: std, Eigen, OpenMP and (optional) MPI only; never Bullet, never VTK.
 add_library(sph
   src/ParticleStore.cpp
   src/UniformGrid.cpp
@@ -27,6 +27,11 @@ add_library(sph
 target_include_directories(sph PUBLIC include PRIVATE src)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_features(sph PUBLIC cxx_std_20)
+if(SPH_WITH_MPI)
+  target_sources(sph PRIVATE src/parallel/SlabDecomposition.cpp)
+  target_link_libraries(sph PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(sph PUBLIC SPH_WITH_MPI=1)
+endif()
 if(SPH_REAL_DOUBLE)
   target_compile_definitions(sph PUBLIC SPH_REAL_DOUBLE)
 endif()

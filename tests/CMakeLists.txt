@@ -355,3 +355,49 @@ if(SPH_BUILD_SCENES)
     set_tests_properties(stability_bad_resume_${name} PROPERTIES LABELS stability FIXTURES_REQUIRED bad_resume)
   endforeach()
 endif()
+
+# MPI: scenes on 1, 2 and 4 ranks (oversubscribed on a 2-core machine)
+# against one process, particle by particle (tests/mpi/MpiEquivalence.cpp).
+if(SPH_WITH_MPI)
+  add_executable(mpi_equivalence mpi/MpiEquivalence.cpp)
+  target_link_libraries(mpi_equivalence PRIVATE scene_common coupling output)
+  sph_trap_fp_exceptions(mpi_equivalence)
+  # Root in CI containers; no shared-memory single copy there (no ptrace);
+  # idle ranks yield the cores to the working ones; ranks on this machine
+  # only (the isolated launcher, no ssh).
+  set(mpi_environment
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm=isolated")
+  # name|ranks|steps|scene and flags|position tolerance [m]. The sums of
+  # neighbours run in another order on N ranks (other lists, ghosts last),
+  # so the results differ from one process's in the last bits:
+  # - 1 rank goes through the decomposition and must match bit for bit;
+  # - wcsph: 16 float ulps of the scene's largest coordinate L (the tank),
+  #   16 * 2^-23 * 2^floor(log2 L): 1e-6 m for dam-break (L = 0.57 m),
+  #   2e-6 m for floating-box (L = 1 m);
+  # - dfsph stops its Jacobi iterations at a tolerance: a round-off change
+  #   can end a step one iteration sooner or later, moving particles by about
+  #   eta h per step, 1e-4 * 0.004 m * 50 steps = 2e-5 m.
+  # The figures measured are in docs/scaling.md.
+  set(mpi_cases
+    "dam-break-wcsph|1|50|dam-break --dx 0.004 --solver wcsph|0"
+    "dam-break-wcsph|2|50|dam-break --dx 0.004 --solver wcsph|1e-6"
+    "dam-break-wcsph|4|50|dam-break --dx 0.004 --solver wcsph|1e-6"
+    "dam-break-dfsph|2|50|dam-break --dx 0.004 --solver dfsph|2e-5"
+    "dam-break-dfsph|4|50|dam-break --dx 0.004 --solver dfsph|2e-5"
+    "floating-box|2|300|floating-box --dx 0.04|2e-6"
+  )
+  foreach(case IN LISTS mpi_cases)
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 name)
+    list(GET fields 1 ranks)
+    list(GET fields 2 steps)
+    list(GET fields 3 command)
+    list(GET fields 4 tolerance)
+    separate_arguments(command)
+    add_test(NAME mpi_${name}_np${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${ranks} $<TARGET_FILE:mpi_equivalence> ${command}
+              --threads 1 --steps ${steps} --position-tolerance ${tolerance})
+    set_tests_properties(mpi_${name}_np${ranks} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600
+      ENVIRONMENT "${mpi_environment}")
+  endforeach()
+endif()

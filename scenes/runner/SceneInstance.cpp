@@ -61,7 +61,7 @@ GuardSettings guardFor(const SceneLayout& layout, const ParameterChoice& choice,
 
 }  // namespace
 
-SceneInstance::SceneInstance(Scene& scene, const RunSettings& run) {
+SceneInstance::SceneInstance(Scene& scene, const RunSettings& run, std::shared_ptr<Decomposition> decomposition) {
   if (run.dimensions == 2 && !scene.defaults().planar)
     throw std::invalid_argument("--dimensions 2: " + std::string(scene.info().name) +
                                 " has no 2D form (it is a three-dimensional experiment)");
@@ -86,7 +86,8 @@ SceneInstance::SceneInstance(Scene& scene, const RunSettings& run) {
   if (layout.fluid.empty()) throw std::invalid_argument("--dx: the scene holds no fluid particle at this spacing");
   requireMemoryFor(layout.fluid.size(), layout.walls.size() + bodies.size(), fluid);
   const GuardSettings guard = guardFor(layout, m_choice, run.eosChoice(), m_world.get());
-  m_simulation.emplace(fluid, layout.fluid, std::move(layout.walls), guard, Executor(run.threads), std::move(bodies));
+  m_simulation.emplace(fluid, layout.fluid, std::move(layout.walls), guard, Executor(run.threads), std::move(bodies),
+                       std::move(decomposition));
   if (layout.stillWaterLevel) m_simulation->startHydrostatic(*layout.stillWaterLevel);
   if (m_world) m_coupling = std::make_unique<coupling::FluidBodyCoupling>(*m_world, *m_simulation);
 }

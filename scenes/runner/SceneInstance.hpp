@@ -32,8 +32,10 @@ class CheckpointReader;
 class SceneInstance {
  public:
   /// Builds `scene` for `run`; throws std::invalid_argument naming the flag
-  /// for impossible settings.
-  SceneInstance(Scene& scene, const RunSettings& run);
+  /// for impossible settings. With a `decomposition`, this process's share
+  /// of the fluid (Simulation's constructor); every process builds the same
+  /// scene, walls and Bullet world whole.
+  SceneInstance(Scene& scene, const RunSettings& run, std::shared_ptr<Decomposition> decomposition = nullptr);
   SceneInstance(const SceneInstance&) = delete;
   SceneInstance& operator=(const SceneInstance&) = delete;
 

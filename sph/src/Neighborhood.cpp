@@ -1,12 +1,15 @@
 #include "sph/Neighborhood.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace sph {
 
-void Neighborhood::updateFluid(std::span<const Vec3> fluid, Real radius, const Executor& executor) {
+void Neighborhood::updateFluid(std::span<const Vec3> fluid, Real radius, const Executor& executor,
+                               std::size_t queryCount) {
   m_fluidGrid.build(fluid, gridCellSizeFor(radius));
-  buildNeighborList(fluid, fluid, m_fluidGrid, radius, true, executor, m_fluid);
+  buildNeighborList(fluid.first(std::min(queryCount, fluid.size())), fluid, m_fluidGrid, radius, true, executor,
+                    m_fluid);
 }
 
 void Neighborhood::updateBoundary(std::size_t set, std::span<const Vec3> fluid, std::span<const Vec3> points,

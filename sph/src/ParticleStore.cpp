@@ -27,6 +27,11 @@ void ParticleStore::resizeForRestore(std::size_t count, std::uint32_t nextId) {
   m_nextId = nextId;
 }
 
+void ParticleStore::resize(std::size_t count) {
+  m_size = count;
+  for (auto& field : m_fields) field->resize(m_size);
+}
+
 void ParticleStore::compact(std::span<const bool> keep) {
   if (keep.size() != m_size) throw std::invalid_argument("ParticleStore::compact: mask size differs from store size");
   std::vector<std::uint32_t> kept;

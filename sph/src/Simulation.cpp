@@ -77,14 +77,16 @@ std::optional<GuardViolation> runSolverSolve(StepContext& ctx) {
 }  // namespace
 
 Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions, StaticBoundary walls,
-                       const GuardSettings& guard, Executor executor, DynamicBoundary bodies)
+                       const GuardSettings& guard, Executor executor, DynamicBoundary bodies,
+                       std::shared_ptr<Decomposition> decomposition)
     : m_parameters((validate(parameters), parameters)),
       m_guard(guard),
       m_executor(executor),
       m_kernels(makeKernelSet(parameters.kernel, parameters.supportRadius(), parameters.dimensions)),
       m_fluid(parameters.particleMass(), parameters.restDensity),
       m_solver(makeSolver(m_fluid.store(), parameters)),
-      m_boundary(makeBoundaryModel(std::move(walls), std::move(bodies), parameters, m_kernels)) {
+      m_boundary(makeBoundaryModel(std::move(walls), std::move(bodies), parameters, m_kernels)),
+      m_decomposition(std::move(decomposition)) {
   require(!fluidPositions.empty(), "the scene has no fluid particles");
   if (parameters.dimensions == 2) {
     auto inPlane = [](const Vec3& x) { return x.y() == Real(0); };
@@ -96,6 +98,16 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
     m_densityRate = m_fluid.store().addField<Real>("density_rate", Real(0));
   m_fluid.store().append(fluidPositions.size());
   std::copy(fluidPositions.begin(), fluidPositions.end(), m_fluid.positions().begin());
+  if (m_decomposition) {
+    Aabb region{fluidPositions[0], fluidPositions[0]};
+    auto extend = [&](const Vec3& x) {
+      region.lower = region.lower.cwiseMin(x);
+      region.upper = region.upper.cwiseMax(x);
+    };
+    for (const Vec3& x : fluidPositions) extend(x);
+    for (const Vec3& x : boundary().positions()) extend(x);
+    m_decomposition->distribute(m_fluid, region);
+  }
   m_pipeline = buildPipeline();
   m_startEnergy = mechanicalEnergy();
 }
@@ -174,8 +186,8 @@ StepPipeline Simulation::buildPipeline() const {
 }
 
 StepContext Simulation::context() {
-  return StepContext{*this,      m_parameters, m_executor, m_kernels,      m_fluid, m_neighbors,
-                     m_boundary, *m_solver,    m_steps,    m_lastTimeStep, Real(0)};
+  return StepContext{*this,     m_parameters,          m_executor, m_kernels,      m_fluid, m_neighbors, m_boundary,
+                     *m_solver, m_decomposition.get(), m_steps,    m_lastTimeStep, Real(0)};
 }
 
 std::optional<GuardViolation> Simulation::step() {
@@ -222,9 +234,18 @@ double Simulation::mechanicalEnergy() const {
   const auto v = velocities();
   const Vec3d g = m_parameters.gravity.cast<double>();
   const Vec3d origin = m_guard.domain.lower.cast<double>();
-  return double(m_fluid.mass()) * m_executor.deterministicSum(x.size(), [&](std::size_t i) {
+  const double own = double(m_fluid.mass()) * m_executor.deterministicSum(m_fluid.size(), [&](std::size_t i) {
     return 0.5 * v[i].cast<double>().squaredNorm() - g.dot(x[i].cast<double>() - origin);
   });
+  return m_decomposition ? m_decomposition->sum(own) : own;
+}
+
+std::uint64_t Simulation::globalFluidCount() const {
+  return m_decomposition ? static_cast<std::uint64_t>(m_decomposition->sum(double(m_fluid.size()))) : m_fluid.size();
+}
+
+std::optional<GuardViolation> Simulation::agree(std::optional<GuardViolation> local) const {
+  return m_decomposition ? m_decomposition->agree(std::move(local)) : local;
 }
 
 // --- stages -------------------------------------------------------------
@@ -233,11 +254,16 @@ std::optional<GuardViolation> Simulation::neighboursStage(StepContext& ctx) {
   const Simulation& sim = ctx.simulation;
   const Real radius = ctx.parameters.supportRadius();
   const int interval = ctx.parameters.reorderInterval;
+  if (ctx.decomposition) ctx.decomposition->migrate(ctx.fluid);
   if (interval > 0 && ctx.step % static_cast<std::uint64_t>(interval) == 0)
     ctx.fluid.store().applyPermutation(zOrderPermutation(sim.positions(), gridCellSizeFor(radius)));
-  const auto x = sim.positions();
-  ctx.neighbors.updateFluid(x, radius, ctx.executor);
-  std::visit([&](const auto& model) { model.updateNeighbors(x, radius, ctx.executor, ctx.neighbors); }, ctx.boundary);
+  if (ctx.decomposition) ctx.decomposition->buildHalo(ctx.fluid);
+  ctx.neighbors.attachHalo(ctx.decomposition, &ctx.fluid);
+  const auto x = sim.positions();  // own particles, then ghosts
+  const std::size_t own = ctx.fluid.size();
+  ctx.neighbors.updateFluid(x, radius, ctx.executor, own);
+  std::visit([&](const auto& model) { model.updateNeighbors(x.first(own), radius, ctx.executor, ctx.neighbors); },
+             ctx.boundary);
   return std::nullopt;
 }
 
@@ -262,7 +288,9 @@ std::optional<GuardViolation> Simulation::densityStage(StepContext& ctx) {
         });
       },
       ctx.kernels, ctx.boundary);
-  return checkDensity(ctx.simulation.m_guard, rho0, ctx.fluid.densities(), ctx.fluid.ids(), ctx.executor);
+  const std::size_t own = ctx.fluid.size();
+  return ctx.simulation.agree(checkDensity(ctx.simulation.m_guard, rho0, ctx.fluid.densities().first(own),
+                                           ctx.fluid.ids().first(own), ctx.executor));
 }
 
 std::optional<GuardViolation> Simulation::timeStepStage(StepContext& ctx) {
@@ -296,8 +324,9 @@ std::optional<GuardViolation> Simulation::dampingStage(StepContext& ctx) {
 }
 
 std::optional<GuardViolation> Simulation::densityRangeStage(StepContext& ctx) {
-  return checkDensity(ctx.simulation.m_guard, ctx.parameters.restDensity, ctx.fluid.densities(), ctx.fluid.ids(),
-                      ctx.executor);
+  const std::size_t own = ctx.fluid.size();
+  return ctx.simulation.agree(checkDensity(ctx.simulation.m_guard, ctx.parameters.restDensity,
+                                           ctx.fluid.densities().first(own), ctx.fluid.ids().first(own), ctx.executor));
 }
 
 std::optional<GuardViolation> Simulation::continuityStage(StepContext& ctx) {
@@ -319,6 +348,16 @@ std::optional<GuardViolation> Simulation::driftStage(StepContext& ctx) {
 
 std::optional<GuardViolation> Simulation::bodyLoadsStage(StepContext& ctx) {
   std::visit([](auto& model) { model.sumBodyLoads(); }, ctx.boundary);
+  if (ctx.decomposition) {  // each process has its own particles' part: sum them, in rank order
+    DynamicBoundary& bodies = ctx.simulation.bodies();
+    std::vector<Vec3> loads;
+    for (std::uint32_t b = 0; b < bodies.bodyCount(); ++b) {
+      loads.push_back(bodies.force(b));
+      loads.push_back(bodies.torque(b));
+    }
+    ctx.decomposition->sum(loads);
+    for (std::uint32_t b = 0; b < bodies.bodyCount(); ++b) bodies.restoreReactions(b, loads[2 * b], loads[2 * b + 1]);
+  }
   return std::nullopt;
 }
 
@@ -327,9 +366,19 @@ std::optional<GuardViolation> Simulation::guardStage(StepContext& ctx) {
   sim.m_lastTimeStep = ctx.dt;
   sim.m_time += ctx.dt;
   ++sim.m_steps;
+  if (ctx.decomposition) {
+    ctx.fluid.dropGhosts();
+    ctx.neighbors.attachHalo(nullptr, nullptr);
+    if (sim.boundaryForcesStep() == sim.m_steps && !sim.boundaryForces().empty()) {  // recorded this step
+      std::vector<Vec3> forces(sim.boundaryForces().begin(), sim.boundaryForces().end());
+      ctx.decomposition->sum(forces);
+      std::visit([&](auto& model) { model.restoreWallForces(std::move(forces), sim.m_steps); }, sim.m_boundary);
+    }
+  }
   const GuardSettings& guard = sim.m_guard;
   if (std::isfinite(guard.spillHeight)) sim.removeSpilled();
-  if (auto violation = checkKinematics(guard, sim.positions(), sim.velocities(), sim.m_fluid.ids(), sim.m_executor))
+  if (auto violation =
+          sim.agree(checkKinematics(guard, sim.positions(), sim.velocities(), sim.m_fluid.ids(), sim.m_executor)))
     return violation;
   if (std::isfinite(guard.maxEnergyGrowth)) return checkEnergy(guard, sim.mechanicalEnergy(), sim.m_startEnergy);
   return std::nullopt;
@@ -342,10 +391,16 @@ Real Simulation::chooseTimeStep() const {
   const auto a = accelerations();
   const double boundarySpeed2 =  // moving walls count as flow speed
       std::visit([&](const auto& model) { return model.maxSpeedSquared(m_executor); }, m_boundary);
-  const Real vMax = static_cast<Real>(std::sqrt(std::max(
-      m_executor.reduceMax(v.size(), 0.0, [&](std::size_t i) { return v[i].squaredNorm(); }), boundarySpeed2)));
-  const Real aMax = static_cast<Real>(
-      std::sqrt(m_executor.reduceMax(a.size(), 0.0, [&](std::size_t i) { return a[i].squaredNorm(); })));
+  const std::size_t own = m_fluid.size();
+  double v2 =
+      std::max(m_executor.reduceMax(own, 0.0, [&](std::size_t i) { return v[i].squaredNorm(); }), boundarySpeed2);
+  double a2 = m_executor.reduceMax(own, 0.0, [&](std::size_t i) { return a[i].squaredNorm(); });
+  if (m_decomposition) {
+    v2 = m_decomposition->max(v2);
+    a2 = m_decomposition->max(a2);
+  }
+  const Real vMax = static_cast<Real>(std::sqrt(v2));
+  const Real aMax = static_cast<Real>(std::sqrt(a2));
   const Real c = m_solver->signalSpeed(m_parameters);
   Real dt = limits.maxTimeStep;
   if (c + vMax > 0) dt = std::min(dt, limits.cfl * h / (c + vMax));
@@ -358,7 +413,10 @@ Real Simulation::chooseTimeStep() const {
 void Simulation::removeSpilled() {
   const auto x = positions();
   auto spilled = [&](std::size_t i) { return x[i].z() > m_guard.spillHeight && !m_guard.domain.contains(x[i]); };
-  if (m_executor.reduceMax(x.size(), 0.0, [&](std::size_t i) { return spilled(i) ? 1.0 : 0.0; }) == 0.0) return;
+  if (m_executor.reduceMax(x.size(), 0.0, [&](std::size_t i) { return spilled(i) ? 1.0 : 0.0; }) == 0.0) {
+    if (m_decomposition) m_spilled += static_cast<std::size_t>(m_decomposition->sum(0.0));  // the others' removals
+    return;
+  }
   std::unique_ptr<bool[]> keep(new bool[x.size()]);
   std::size_t removed = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -366,7 +424,7 @@ void Simulation::removeSpilled() {
     removed += keep[i] ? 0 : 1;
   }
   m_fluid.store().compact(std::span<const bool>(keep.get(), x.size()));
-  m_spilled += removed;
+  m_spilled += m_decomposition ? static_cast<std::size_t>(m_decomposition->sum(double(removed))) : removed;
 }
 
 // --- checkpoints ----------------------------------------------------------

@@ -12,6 +12,13 @@
 ///
 /// Solvers register their own per-particle state in the same store, so the
 /// z-order sort permutes it with the rest and checkpoints save it.
+///
+/// Split among processes (parallel/Decomposition.hpp), the store holds this
+/// process's own particles, [0, size()), and during a step, after them, the
+/// ghosts: copies of other processes' particles within one support radius,
+/// [size(), sizeWithGhosts()). Stages write the first range and read
+/// neighbours from both; between steps there are no ghosts. The field spans
+/// cover both ranges.
 
 #include <span>
 
@@ -34,7 +41,20 @@ class Fluid {
 
   ParticleStore& store() { return m_store; }
   const ParticleStore& store() const { return m_store; }
-  std::size_t size() const { return m_store.size(); }
+  /// This process's own particles (all of them on one process).
+  std::size_t size() const { return m_store.size() - m_ghosts; }
+  /// Own particles and ghosts: the extent of the field spans.
+  std::size_t sizeWithGhosts() const { return m_store.size(); }
+  std::size_t ghostCount() const { return m_ghosts; }
+  /// Appends `count` ghosts (resize; their fields are unpacked by the caller).
+  void addGhosts(std::size_t count) {
+    m_store.resize(m_store.size() + count);
+    m_ghosts += count;
+  }
+  void dropGhosts() {
+    m_store.resize(size());
+    m_ghosts = 0;
+  }
   Real mass() const { return m_mass; }
 
   std::span<Vec3> positions() { return m_store.get(m_position); }
@@ -52,6 +72,7 @@ class Fluid {
  private:
   ParticleStore m_store;
   Real m_mass;
+  std::size_t m_ghosts = 0;
   FieldId<Vec3> m_position, m_velocity, m_acceleration;
   FieldId<Real> m_density, m_pressure;
 };

@@ -11,12 +11,13 @@
 /// iterations, the reactions. Neither a solver nor a boundary model searches
 /// for neighbours itself.
 ///
-/// Halo exchange (MPI) and periodic boundaries go here: ghost particles
-/// would be appended to the fluid's query set when the lists are built, and
-/// exchange() is called by the stages, and by the solvers' iterations, at
-/// every point where they are about to read a field of their neighbours that
-/// changed since the last exchange (docs/adding-a-solver.md lists them). On
-/// one process, without periodic walls, there is nothing to exchange.
+/// Halo exchange (MPI, parallel/Decomposition.hpp): the ghost particles
+/// follow the fluid's own particles in its arrays; they are neighbours
+/// (points of the lists) but not queries. exchange() is called by the
+/// stages, and by the solvers' iterations, at every point where they are
+/// about to read a field of their neighbours that changed since the last
+/// exchange (docs/adding-a-solver.md lists them); it refreshes those fields
+/// of the ghosts. On one process there is nothing to exchange.
 
 #include <array>
 #include <cstdint>
@@ -25,8 +26,10 @@
 #include <string_view>
 
 #include "sph/Executor.hpp"
+#include "sph/Fluid.hpp"
 #include "sph/NeighborList.hpp"
 #include "sph/UniformGrid.hpp"
+#include "sph/parallel/Decomposition.hpp"
 
 namespace sph {
 
@@ -37,8 +40,11 @@ class Neighborhood {
   static constexpr std::size_t kBodies = 1;  ///< rigid bodies' particles
   static constexpr std::size_t kSetCount = 2;
 
-  /// Bins the fluid and rebuilds fluid(): every pair closer than `radius`.
-  void updateFluid(std::span<const Vec3> fluid, Real radius, const Executor& executor);
+  /// Bins the fluid and rebuilds fluid(): for each of the first `queryCount`
+  /// particles (the own ones; all by default), every particle closer than
+  /// `radius`, ghosts included.
+  void updateFluid(std::span<const Vec3> fluid, Real radius, const Executor& executor,
+                   std::size_t queryCount = std::size_t(-1));
   /// Rebuilds boundary(set) against points binned once in `grid`.
   void updateBoundary(std::size_t set, std::span<const Vec3> fluid, std::span<const Vec3> points,
                       const UniformGrid& grid, Real radius, const Executor& executor);
@@ -62,11 +68,21 @@ class Neighborhood {
     return n;
   }
 
+  /// Where exchange() gets the ghosts' fields: set by the neighbours stage
+  /// of each step (nullptr: one process).
+  void attachHalo(Decomposition* decomposition, Fluid* fluid) {
+    m_decomposition = decomposition;
+    m_haloFluid = fluid;
+  }
   /// A halo exchange point: the caller is about to read `fields` of its
   /// neighbours. A no-op on one process (see above).
-  void exchange(std::initializer_list<std::string_view> fields) const { static_cast<void>(fields); }
+  void exchange(std::initializer_list<std::string_view> fields) const {
+    if (m_decomposition) m_decomposition->exchange(*m_haloFluid, std::span<const std::string_view>(fields));
+  }
 
  private:
+  Decomposition* m_decomposition = nullptr;
+  Fluid* m_haloFluid = nullptr;
   UniformGrid m_fluidGrid;
   NeighborList m_fluid;
   std::array<UniformGrid, kSetCount> m_movingGrids;

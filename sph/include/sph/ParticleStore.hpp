@@ -53,6 +53,12 @@ class ParticleStore {
     /// Overwrites the values with `bytes` (as bytes() gave them); throws
     /// std::invalid_argument unless it holds exactly the current count.
     virtual void assignBytes(std::span<const std::byte> bytes) = 0;
+    /// Appends the bytes of the values at `indices`, in that order, to `out`
+    /// (halo exchange and migration between processes).
+    virtual void pack(std::span<const std::uint32_t> indices, std::vector<std::byte>& out) const = 0;
+    /// Overwrites the values from index `first` on with `bytes` (as pack()
+    /// gave them); returns the bytes read.
+    virtual std::size_t unpack(std::size_t first, std::span<const std::byte> bytes) = 0;
 
    private:
     std::string m_name;
@@ -79,6 +85,22 @@ class ParticleStore {
       if (bytes.size() != m_values.size() * sizeof(T))
         throw std::invalid_argument("particle field '" + name() + "': wrong number of bytes");
       if (!bytes.empty()) std::memcpy(static_cast<void*>(m_values.data()), bytes.data(), bytes.size());
+    }
+    void pack(std::span<const std::uint32_t> indices, std::vector<std::byte>& out) const override {
+      const std::size_t start = out.size();
+      out.resize(start + indices.size() * sizeof(T));
+      std::byte* to = out.data() + start;
+      for (const std::uint32_t i : indices) {
+        std::memcpy(to, static_cast<const void*>(&m_values[i]), sizeof(T));
+        to += sizeof(T);
+      }
+    }
+    std::size_t unpack(std::size_t first, std::span<const std::byte> bytes) override {
+      const std::size_t count = bytes.size() / sizeof(T);
+      if (first + count > m_values.size())
+        throw std::invalid_argument("particle field '" + name() + "': unpacking past the end");
+      if (count > 0) std::memcpy(static_cast<void*>(m_values.data() + first), bytes.data(), count * sizeof(T));
+      return count * sizeof(T);
     }
     std::vector<T>& values() { return m_values; }
     const std::vector<T>& values() const { return m_values; }
@@ -129,6 +151,12 @@ class ParticleStore {
   /// Appends `count` particles (all fields at their initial values, fresh ids);
   /// returns the index of the first new particle.
   std::size_t append(std::size_t count);
+
+  /// Shortens or lengthens every field to `count` particles, new ones at
+  /// their initial values with id 0 and no new ids drawn: room for ghost or
+  /// arriving particles whose fields, ids included, are then unpacked
+  /// (parallel/Decomposition.hpp).
+  void resize(std::size_t count);
 
   /// Keeps the particles for which keep[i] is true, in order.
   void compact(std::span<const bool> keep);

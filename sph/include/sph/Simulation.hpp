@@ -49,6 +49,7 @@
 #include "sph/SimulationState.hpp"
 #include "sph/StepPipeline.hpp"
 #include "sph/boundary/BoundaryModel.hpp"
+#include "sph/parallel/Decomposition.hpp"
 #include "sph/solvers/PressureSolver.hpp"
 
 namespace sph {
@@ -58,9 +59,13 @@ class Simulation {
   /// Takes the fluid particles (at rest), the static walls and the moving
   /// bodies (empty for none: a scene without bodies pays nothing for them);
   /// finalizes the boundary (volumes, grid). Throws std::invalid_argument
-  /// for impossible parameters.
+  /// for impossible parameters. With a `decomposition` (one per process,
+  /// each given the same scene) the process keeps its share of the fluid
+  /// and steps it with the others (parallel/Decomposition.hpp); the walls and
+  /// bodies stay whole on every process.
   Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions, StaticBoundary walls,
-             const GuardSettings& guard, Executor executor, DynamicBoundary bodies = {});
+             const GuardSettings& guard, Executor executor, DynamicBoundary bodies = {},
+             std::shared_ptr<Decomposition> decomposition = nullptr);
   Simulation(Simulation&&) = default;
   Simulation& operator=(Simulation&&) = default;
 
@@ -76,7 +81,11 @@ class Simulation {
   std::optional<GuardViolation> runStage(std::string_view name);
 
   double time() const { return m_time; }
-  /// Particles removed because they left an open tank over its walls.
+  /// nullptr on one process.
+  const Decomposition* decomposition() const { return m_decomposition.get(); }
+  /// The fluid particles of every process (fluidCount() on one process).
+  std::uint64_t globalFluidCount() const;
+  /// Particles removed because they left an open tank over its walls (on all processes).
   std::size_t spilledCount() const { return m_spilled; }
   std::uint64_t stepCount() const { return m_steps; }
   Real lastTimeStep() const { return m_lastTimeStep; }
@@ -113,7 +122,8 @@ class Simulation {
   std::span<const Real> pressures() const { return m_fluid.pressures(); }
   Real particleMass() const { return m_fluid.mass(); }
   /// The fluid's kinetic + gravitational energy [J], potential measured from
-  /// the guard domain's lower corner; summed in fixed blocks in double (Executor::deterministicSum).
+  /// the guard domain's lower corner; summed in fixed blocks in double
+  /// (Executor::deterministicSum), over every process (call it on all).
   double mechanicalEnergy() const;
   /// mechanicalEnergy() of the fluid as built (the energy guard's reference).
   double startEnergy() const { return m_startEnergy; }
@@ -122,8 +132,8 @@ class Simulation {
   /// static boundary particle (boundaryForces()); off by default, since a
   /// scene with only static walls needs it only to measure loads.
   void setRecordBoundaryForces(bool on);
-  /// Force [N] on each static boundary particle from the fluid, as of the
-  /// step boundaryForcesStep() (the steps counted by stepCount(), 1 = the first).
+  /// Force [N] on each static boundary particle from the fluid (of every
+  /// process), as of the step boundaryForcesStep() (the steps counted by stepCount(), 1 = the first).
   std::span<const Vec3> boundaryForces() const;
   std::uint64_t boundaryForcesStep() const;
 
@@ -152,6 +162,8 @@ class Simulation {
   static std::optional<GuardViolation> guardStage(StepContext& ctx);
   Real chooseTimeStep() const;
   void removeSpilled();
+  /// The own particles' part of a guard check, agreed on by every process.
+  std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const;
 
   FluidParameters m_parameters;
   GuardSettings m_guard;
@@ -162,6 +174,7 @@ class Simulation {
   AnyBoundaryModel m_boundary;
   Neighborhood m_neighbors;
   StepPipeline m_pipeline;
+  std::shared_ptr<Decomposition> m_decomposition;
   FieldId<Real> m_densityRate;  ///< D rho / Dt (continuity only)
 
   double m_startEnergy = 0;

@@ -30,6 +30,7 @@
 
 namespace sph {
 
+class Decomposition;
 class Fluid;
 class PressureSolver;
 class Simulation;
@@ -44,9 +45,10 @@ struct StepContext {
   Neighborhood& neighbors;
   AnyBoundaryModel& boundary;
   PressureSolver& solver;
-  std::uint64_t step = 0;  ///< steps completed before this one
-  Real lastTimeStep = 0;   ///< the previous step's dt [s]; 0 before the first step
-  Real dt = 0;             ///< this step's dt [s], set by the "time step" stage
+  Decomposition* decomposition = nullptr;  ///< nullptr on one process
+  std::uint64_t step = 0;                  ///< steps completed before this one
+  Real lastTimeStep = 0;                   ///< the previous step's dt [s]; 0 before the first step
+  Real dt = 0;                             ///< this step's dt [s], set by the "time step" stage
 };
 
 struct Stage {

@@ -66,8 +66,8 @@ void forcePass(StepContext& ctx, const Term& term, const Repulsion& repulsion, c
   constexpr bool kSeparable = Term::kPairs && SeparablePressure<Term>;
   std::vector<Real> ownParts;  // own(p_i, rho_i) of a separable pressure form
   if constexpr (kSeparable) {
-    ownParts.resize(fluid.size());
-    ctx.executor.forEach(fluid.size(), [&](std::size_t i) { ownParts[i] = term.own(p[i], rho[i]); });
+    ownParts.resize(fluid.sizeWithGhosts());  // read as own[j]: the ghosts' too
+    ctx.executor.forEach(fluid.sizeWithGhosts(), [&](std::size_t i) { ownParts[i] = term.own(p[i], rho[i]); });
   }
   const Real* own = ownParts.data();
   ctx.executor.forEach(fluid.size(), [&](std::size_t i) {

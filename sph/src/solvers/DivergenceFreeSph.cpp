@@ -74,9 +74,13 @@ struct NoExplicitPressure {
 };
 
 /// Mean of values in double, the same for every thread count.
-double deterministicMean(const Executor& executor, std::span<const Real> values) {
-  if (values.empty()) return 0;
-  return executor.deterministicSum(values.size(), [&](std::size_t i) { return values[i]; }) / double(values.size());
+/// Split among processes: over all of them, in rank order.
+double deterministicMean(const StepContext& ctx, std::span<const Real> values) {
+  const double sum = ctx.executor.deterministicSum(values.size(), [&](std::size_t i) { return values[i]; });
+  if (!ctx.decomposition) return values.empty() ? 0 : sum / double(values.size());
+  const double count = ctx.decomposition->sum(double(values.size()));
+  const double total = ctx.decomposition->sum(sum);
+  return count > 0 ? total / count : 0;
 }
 
 class DivergenceFreeSph final : public PressureSolver {
@@ -228,9 +232,10 @@ void DivergenceFreeSph::applyImpulse(StepContext& ctx, const Boundary& boundary,
   const auto views = boundary.views();
   // s_j / rho_j once per particle, not once per pair: one division and one
   // load fewer in the inner loop, the same quotients bit for bit.
-  m_impulseOverDensity.resize(ctx.fluid.size());
+  // (read as q[j]: the ghosts' too).
+  m_impulseOverDensity.resize(ctx.fluid.sizeWithGhosts());
   Real* q = m_impulseOverDensity.data();
-  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { q[i] = s[i] / rho[i]; });
+  ctx.executor.forEach(ctx.fluid.sizeWithGhosts(), [&](std::size_t i) { q[i] = s[i] / rho[i]; });
   ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
     const Real si = q[i];
     Vec3 dv = Vec3::Zero();
@@ -292,7 +297,7 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
       // it has: the pressure stays >= 0 (no tension at free surfaces).
       s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
     });
-    mean = deterministicMean(ctx.executor, error) / rho0;
+    mean = deterministicMean(ctx, error) / rho0;
     if ((iterations >= settings.minIterations && mean <= settings.densityTolerance) ||
         iterations >= settings.maxIterations)
       break;
@@ -335,7 +340,7 @@ std::pair<int, double> DivergenceFreeSph::correctDivergence(StepContext& ctx, co
       error[i] = dt * std::max(rate, Real(0));
       s[i] = std::max(omega * alpha[i] * rate, -kappa[i]);  // as in correctDensity: pressure stays >= 0
     });
-    mean = deterministicMean(ctx.executor, error) / rho0;
+    mean = deterministicMean(ctx, error) / rho0;
     if (mean <= settings.divergenceTolerance || iterations >= settings.maxIterations) break;
     applyImpulse(ctx, boundary, m_divergenceImpulse);
   }

@@ -1,0 +1,78 @@
+#pragma once
+/// The fluid split among processes (MPI ranks): what the step needs from a
+/// domain decomposition, with no MPI in this header (SlabDecomposition.hpp
+/// is the MPI one). A Simulation without one runs on one process, as before.
+///
+///   step:  neighbours ─ migrate ─ [z-order] ─ halo ─ lists
+///          density ─ exchange(x) ─ ... ─ exchange(v) per Jacobi iteration ...
+///          guard ─ reduce the boundary forces ─ drop the ghosts
+///
+/// Every rank builds the whole scene (the same particles, the same ids) and
+/// distribute() keeps its share. At the start of each step, migrate() sends
+/// the particles that crossed into another rank's domain to it (and moves
+/// the domain borders when the load is uneven); buildHalo() appends ghosts:
+/// copies of the particles other ranks own within one support radius of this
+/// rank's domain, in a fixed order. exchange() refreshes named fields of the
+/// ghosts from their owners at the points the stages name
+/// (Neighborhood::exchange). The reductions give every rank the same result,
+/// summing the ranks' parts in rank order, so that a run on N ranks is the
+/// same bit for bit, run after run, and every rank takes the same decisions
+/// (time step, iterations, guard).
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "sph/BlowUpGuard.hpp"
+#include "sph/Fluid.hpp"
+#include "sph/Real.hpp"
+
+namespace sph {
+
+/// What the decomposition did so far (run.json's "parallel").
+struct DecompositionStats {
+  int ranks = 1;
+  int axis = 0;                      ///< the slabs' axis (0 x, 1 y, 2 z)
+  std::vector<double> cuts;          ///< slab borders along the axis [m], ranks - 1 of them
+  std::uint64_t ownedParticles = 0;  ///< this rank's, now
+  std::uint64_t ghostParticles = 0;  ///< this rank's, at the last halo
+  std::uint64_t haloBytesSent = 0;   ///< ghost fields sent by this rank (all exchanges)
+  std::uint64_t migratedParticles = 0;
+  std::uint64_t rebalances = 0;
+  double haloSeconds = 0;     ///< halo builds and exchanges on this rank [s]
+  double migrateSeconds = 0;  ///< migration and rebalancing [s]
+};
+
+class Decomposition {
+ public:
+  virtual ~Decomposition() = default;
+  virtual int rank() const = 0;
+  virtual int ranks() const = 0;
+
+  /// The fluid holds every particle (each rank built the same): keeps this
+  /// rank's share. `region`: where the fluid can go (the walls' and the
+  /// fluid's bounding box).
+  virtual void distribute(Fluid& fluid, const Aabb& region) = 0;
+  /// Sends the own particles that left this rank's domain to their new
+  /// owners and appends those that arrived; moves the borders first when the
+  /// load imbalance passed its limit. No ghosts may be present.
+  virtual void migrate(Fluid& fluid) = 0;
+  /// Appends the ghosts (all fields) after the own particles.
+  virtual void buildHalo(Fluid& fluid) = 0;
+  /// Refreshes the ghosts' `fields` (names of the fluid's store) from their owners.
+  virtual void exchange(Fluid& fluid, std::span<const std::string_view> fields) = 0;
+
+  /// The reductions: the same on every rank.
+  virtual double sum(double local) const = 0;
+  virtual double max(double local) const = 0;
+  /// Element by element, the ranks' vectors (the same length) summed in rank order.
+  virtual void sum(std::span<Vec3> values) const = 0;
+  /// The violation of the lowest rank that has one, on every rank.
+  virtual std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const = 0;
+
+  virtual DecompositionStats stats() const = 0;
+};
+
+}  // namespace sph

@@ -1,0 +1,81 @@
+#pragma once
+/// The MPI decomposition (Decomposition.hpp): one slab per rank along the
+/// longest axis of the region the fluid can fill (a dam break's column is
+/// tall, its tank long), borders placed so that every rank owns the same
+/// number of particles.
+///
+///   rank    0        1        2        3
+///        |  ...  |  ...   |  ...   |  ...  |      axis →
+///             cut0     cut1     cut2
+///        halo of rank 1: the particles of 0 and 2 (and further, for slabs
+///        thinner than the support radius) within haloWidth of its slab
+///
+/// The borders are moved (rebalance) when the largest rank's particle count
+/// passes `rebalanceImbalance` times the mean, from a histogram of the
+/// particles along the axis summed over the ranks. Messages are
+/// MPI_Alltoallv of the fields' raw bytes, packed rank by rank in rank order
+/// and particle order, so that every run on the same ranks exchanges the
+/// same bytes in the same order: results are the same bit for bit.
+///
+/// Built only with MPI (CMake option SPH_WITH_MPI); sph/ stays free of it otherwise.
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "sph/parallel/Decomposition.hpp"
+
+namespace sph {
+
+struct SlabSettings {
+  Real haloWidth = 0;  ///< the support radius [m]
+  /// Own-count max / mean above which the borders move (docs/scaling.md:
+  /// measured cost of a rebalance against the time lost to the imbalance).
+  double rebalanceImbalance = 1.1;
+};
+
+class SlabDecomposition final : public Decomposition {
+ public:
+  /// Throws std::invalid_argument for a halo width <= 0.
+  SlabDecomposition(MPI_Comm comm, SlabSettings settings);
+
+  int rank() const override { return m_rank; }
+  int ranks() const override { return m_ranks; }
+  /// Throws std::invalid_argument, on every rank alike, when a rank would
+  /// own no particle.
+  void distribute(Fluid& fluid, const Aabb& region) override;
+  void migrate(Fluid& fluid) override;
+  void buildHalo(Fluid& fluid) override;
+  void exchange(Fluid& fluid, std::span<const std::string_view> fields) override;
+
+  double sum(double local) const override;
+  double max(double local) const override;
+  void sum(std::span<Vec3> values) const override;
+  std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const override;
+
+  DecompositionStats stats() const override;
+
+  /// The rank whose slab holds `coordinate` along the axis.
+  int ownerOf(Real coordinate) const;
+
+ private:
+  /// Borders that split the particles' coordinates evenly: from each rank's
+  /// own particles, the histogram summed over the ranks when `global`.
+  void placeCuts(const Fluid& fluid, bool global);
+  /// Sends the own particles listed per destination (all fields) and
+  /// appends what arrives; `keep` false drops the sent ones first.
+  void sendParticles(Fluid& fluid, const std::vector<std::vector<std::uint32_t>>& outgoing, bool asGhosts);
+
+  MPI_Comm m_comm;
+  int m_rank = 0, m_ranks = 1;
+  SlabSettings m_settings;
+  int m_axis = 0;
+  std::vector<Real> m_cuts;  ///< ranks - 1 borders, ascending
+  /// The halo: own particles sent to each rank, ghosts received from each.
+  std::vector<std::vector<std::uint32_t>> m_haloSend;
+  std::vector<int> m_haloReceive;
+  DecompositionStats m_stats;
+};
+
+}  // namespace sph

@@ -1,0 +1,307 @@
+#include "sph/parallel/SlabDecomposition.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "sph/NeighborList.hpp"
+
+namespace sph {
+
+namespace {
+
+/// Bins of the histogram that places the borders: a border lands within
+/// 1/4096 of the fluid's extent of the even split.
+constexpr int kHistogramBins = 4096;
+
+MPI_Datatype realType() { return sizeof(Real) == sizeof(float) ? MPI_FLOAT : MPI_DOUBLE; }
+
+/// Which fields of the store `names` are, in the store's order.
+std::vector<std::size_t> fieldIndices(const ParticleStore& store, std::span<const std::string_view> names) {
+  std::vector<std::size_t> out;
+  const auto& fields = store.fields();
+  for (std::size_t k = 0; k < fields.size(); ++k)
+    for (const std::string_view name : names)
+      if (fields[k]->name() == name) {
+        out.push_back(k);
+        break;
+      }
+  if (out.size() != names.size()) {
+    for (const std::string_view name : names)
+      if (std::none_of(fields.begin(), fields.end(), [&](const auto& f) { return f->name() == name; }))
+        throw std::logic_error("halo exchange of a field the fluid does not have: '" + std::string(name) + "'");
+  }
+  return out;
+}
+
+std::vector<std::size_t> allFields(const ParticleStore& store) {
+  std::vector<std::size_t> out(store.fields().size());
+  std::iota(out.begin(), out.end(), std::size_t(0));
+  return out;
+}
+
+std::size_t bytesPerParticle(const ParticleStore& store, const std::vector<std::size_t>& fields) {
+  std::size_t bytes = 0;
+  for (const std::size_t f : fields) bytes += store.fields()[f]->valueSize();
+  return bytes;
+}
+
+int checkedInt(std::size_t value) {
+  if (value > std::size_t(std::numeric_limits<int>::max()))
+    throw std::runtime_error("a message between ranks passed 2 GiB: use more ranks");
+  return static_cast<int>(value);
+}
+
+/// The `fields` of the particles lists[q] for each rank q, rank after rank.
+struct Packed {
+  std::vector<std::byte> bytes;
+  std::vector<int> counts, displacements;
+};
+Packed pack(const ParticleStore& store, const std::vector<std::size_t>& fields,
+            const std::vector<std::vector<std::uint32_t>>& lists) {
+  Packed out;
+  for (const auto& list : lists) {
+    out.displacements.push_back(checkedInt(out.bytes.size()));
+    for (const std::size_t f : fields) store.fields()[f]->pack(list, out.bytes);
+    out.counts.push_back(checkedInt(out.bytes.size()) - out.displacements.back());
+  }
+  return out;
+}
+
+/// Sends `packed` and receives from each rank q `from[q]` particles'
+/// `fields`, unpacked rank by rank from index `first` on (the store must
+/// have room). Returns the bytes sent.
+std::uint64_t transfer(MPI_Comm comm, ParticleStore& store, const std::vector<std::size_t>& fields,
+                       const Packed& packed, const std::vector<int>& from, std::size_t first) {
+  const std::size_t ranks = from.size();
+  const std::size_t perParticle = bytesPerParticle(store, fields);
+  std::vector<int> counts(ranks), displacements(ranks);
+  std::size_t total = 0;
+  for (std::size_t q = 0; q < ranks; ++q) {
+    displacements[q] = checkedInt(total);
+    counts[q] = checkedInt(std::size_t(from[q]) * perParticle);
+    total += std::size_t(counts[q]);
+  }
+  std::vector<std::byte> in(total);
+  MPI_Alltoallv(packed.bytes.data(), packed.counts.data(), packed.displacements.data(), MPI_BYTE, in.data(),
+                counts.data(), displacements.data(), MPI_BYTE, comm);
+  std::size_t at = first;
+  for (std::size_t q = 0; q < ranks; ++q) {
+    std::size_t offset = std::size_t(displacements[q]);
+    for (const std::size_t f : fields) {
+      const std::size_t bytes = std::size_t(from[q]) * store.fields()[f]->valueSize();
+      offset += store.fields()[f]->unpack(at, std::span<const std::byte>(in.data() + offset, bytes));
+    }
+    at += std::size_t(from[q]);
+  }
+  return packed.bytes.size();
+}
+
+/// How many particles each rank sends this one, from the lists' sizes.
+std::vector<int> exchangeCounts(MPI_Comm comm, const std::vector<std::vector<std::uint32_t>>& lists) {
+  const int ranks = static_cast<int>(lists.size());
+  std::vector<int> send(ranks), receive(ranks);
+  for (int q = 0; q < ranks; ++q) send[q] = checkedInt(lists[q].size());
+  MPI_Alltoall(send.data(), 1, MPI_INT, receive.data(), 1, MPI_INT, comm);
+  return receive;
+}
+
+}  // namespace
+
+SlabDecomposition::SlabDecomposition(MPI_Comm comm, SlabSettings settings) : m_comm(comm), m_settings(settings) {
+  if (!(settings.haloWidth > 0)) throw std::invalid_argument("the halo width must be positive");
+  if (!(settings.rebalanceImbalance >= 1)) throw std::invalid_argument("the rebalance threshold must be >= 1");
+  MPI_Comm_rank(comm, &m_rank);
+  MPI_Comm_size(comm, &m_ranks);
+  m_haloSend.resize(std::size_t(m_ranks));
+  m_haloReceive.assign(std::size_t(m_ranks), 0);
+  m_stats.ranks = m_ranks;
+}
+
+int SlabDecomposition::ownerOf(Real coordinate) const {
+  return static_cast<int>(std::upper_bound(m_cuts.begin(), m_cuts.end(), coordinate) - m_cuts.begin());
+}
+
+void SlabDecomposition::placeCuts(const Fluid& fluid, bool global) {
+  const auto x = fluid.positions();
+  const std::size_t n = fluid.size();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = std::min(lo, double(x[i][m_axis]));
+    hi = std::max(hi, double(x[i][m_axis]));
+  }
+  if (global) {
+    MPI_Allreduce(MPI_IN_PLACE, &lo, 1, MPI_DOUBLE, MPI_MIN, m_comm);
+    MPI_Allreduce(MPI_IN_PLACE, &hi, 1, MPI_DOUBLE, MPI_MAX, m_comm);
+  }
+  const double width = std::max(hi - lo, 1e-12) / kHistogramBins;
+  std::vector<std::uint64_t> counts(kHistogramBins, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto bin = static_cast<long>((double(x[i][m_axis]) - lo) / width);
+    ++counts[std::size_t(std::clamp(bin, 0L, long(kHistogramBins - 1)))];
+  }
+  if (global) MPI_Allreduce(MPI_IN_PLACE, counts.data(), kHistogramBins, MPI_UINT64_T, MPI_SUM, m_comm);
+  const std::uint64_t total = std::accumulate(counts.begin(), counts.end(), std::uint64_t(0));
+  // Border k where the running count reaches (k + 1) total / ranks, linear
+  // within its bin.
+  m_cuts.assign(std::size_t(m_ranks - 1), Real(0));
+  std::uint64_t below = 0;
+  int bin = 0;
+  for (int k = 0; k + 1 < m_ranks; ++k) {
+    const double target = double(total) * double(k + 1) / double(m_ranks);
+    while (bin < kHistogramBins && double(below + counts[std::size_t(bin)]) < target)
+      below += counts[std::size_t(bin++)];
+    const double inBin = bin < kHistogramBins && counts[std::size_t(bin)] > 0
+                             ? (target - double(below)) / double(counts[std::size_t(bin)])
+                             : 0.0;
+    m_cuts[std::size_t(k)] = static_cast<Real>(lo + (double(bin) + inBin) * width);
+  }
+  m_stats.cuts.assign(m_cuts.begin(), m_cuts.end());
+}
+
+void SlabDecomposition::distribute(Fluid& fluid, const Aabb& region) {
+  const double begin = MPI_Wtime();
+  // Every rank holds every particle: the same axis and borders everywhere.
+  const auto x = fluid.positions();
+  const Vec3 extent = region.size();
+  m_axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (extent[a] > extent[m_axis]) m_axis = a;
+  m_stats.axis = m_axis;
+  placeCuts(fluid, false);
+  std::vector<std::uint64_t> owned(static_cast<std::size_t>(m_ranks), 0);
+  std::unique_ptr<bool[]> keep(new bool[fluid.size()]);
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const int owner = ownerOf(x[i][m_axis]);
+    ++owned[std::size_t(owner)];
+    keep[i] = owner == m_rank;
+  }
+  for (int q = 0; q < m_ranks; ++q)
+    if (owned[std::size_t(q)] == 0)
+      throw std::invalid_argument(std::to_string(m_ranks) + " ranks for " + std::to_string(fluid.size()) +
+                                  " fluid particles leave rank " + std::to_string(q) +
+                                  " without particles: use fewer ranks or a finer --dx");
+  fluid.store().compact(std::span<const bool>(keep.get(), fluid.size()));
+  m_stats.ownedParticles = fluid.size();
+  m_stats.migrateSeconds += MPI_Wtime() - begin;
+}
+
+void SlabDecomposition::migrate(Fluid& fluid) {
+  if (fluid.ghostCount() != 0) throw std::logic_error("migrate() with ghosts present");
+  const double begin = MPI_Wtime();
+  // Load balance: the borders move when the largest share passes the limit.
+  double own = double(fluid.size());
+  double largest = own, total = own;
+  MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, m_comm);
+  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_DOUBLE, MPI_SUM, m_comm);
+  if (total > 0 && largest > m_settings.rebalanceImbalance * total / m_ranks) {
+    placeCuts(fluid, true);
+    ++m_stats.rebalances;
+  }
+  const auto x = fluid.positions();
+  std::vector<std::vector<std::uint32_t>> outgoing(static_cast<std::size_t>(m_ranks));
+  std::unique_ptr<bool[]> keep(new bool[fluid.size()]);
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const int owner = ownerOf(x[i][m_axis]);
+    keep[i] = owner == m_rank;
+    if (!keep[i]) outgoing[std::size_t(owner)].push_back(static_cast<std::uint32_t>(i));
+  }
+  const std::vector<int> from = exchangeCounts(m_comm, outgoing);
+  ParticleStore& store = fluid.store();
+  // Pack before dropping the leavers, then append the arrivals.
+  const std::vector<std::size_t> fields = allFields(store);
+  const Packed packed = pack(store, fields, outgoing);
+  store.compact(std::span<const bool>(keep.get(), store.size()));
+  const std::size_t first = store.size();
+  const std::size_t arriving = std::accumulate(from.begin(), from.end(), std::size_t(0));
+  store.resize(first + arriving);
+  transfer(m_comm, store, fields, packed, from, first);
+  m_stats.migratedParticles += arriving;
+  m_stats.ownedParticles = fluid.size();
+  m_stats.migrateSeconds += MPI_Wtime() - begin;
+}
+
+void SlabDecomposition::buildHalo(Fluid& fluid) {
+  const double begin = MPI_Wtime();
+  const auto x = fluid.positions();
+  // A particle is a ghost of every rank whose slab lies within the halo
+  // width of it (a little more: the neighbour test's own rounding margin).
+  const Real reach = gridCellSizeFor(m_settings.haloWidth);
+  for (auto& list : m_haloSend) list.clear();
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const Real c = x[i][m_axis];
+    for (int q = m_rank - 1; q >= 0 && c < m_cuts[std::size_t(q)] + reach; --q)
+      m_haloSend[std::size_t(q)].push_back(static_cast<std::uint32_t>(i));
+    for (int q = m_rank + 1; q < m_ranks && c >= m_cuts[std::size_t(q - 1)] - reach; ++q)
+      m_haloSend[std::size_t(q)].push_back(static_cast<std::uint32_t>(i));
+  }
+  m_haloReceive = exchangeCounts(m_comm, m_haloSend);
+  const std::size_t ghosts = std::accumulate(m_haloReceive.begin(), m_haloReceive.end(), std::size_t(0));
+  const std::size_t first = fluid.sizeWithGhosts();
+  fluid.addGhosts(ghosts);
+  const std::vector<std::size_t> fields = allFields(fluid.store());
+  m_stats.haloBytesSent +=
+      transfer(m_comm, fluid.store(), fields, pack(fluid.store(), fields, m_haloSend), m_haloReceive, first);
+  m_stats.ghostParticles = ghosts;
+  m_stats.haloSeconds += MPI_Wtime() - begin;
+}
+
+void SlabDecomposition::exchange(Fluid& fluid, std::span<const std::string_view> fields) {
+  const double begin = MPI_Wtime();
+  const std::vector<std::size_t> indices = fieldIndices(fluid.store(), fields);
+  m_stats.haloBytesSent +=
+      transfer(m_comm, fluid.store(), indices, pack(fluid.store(), indices, m_haloSend), m_haloReceive, fluid.size());
+  m_stats.haloSeconds += MPI_Wtime() - begin;
+}
+
+double SlabDecomposition::sum(double local) const {
+  std::vector<double> parts(static_cast<std::size_t>(m_ranks));
+  MPI_Allgather(&local, 1, MPI_DOUBLE, parts.data(), 1, MPI_DOUBLE, m_comm);
+  double total = 0;
+  for (const double part : parts) total += part;  // in rank order: the same everywhere
+  return total;
+}
+
+double SlabDecomposition::max(double local) const {
+  MPI_Allreduce(MPI_IN_PLACE, &local, 1, MPI_DOUBLE, MPI_MAX, m_comm);
+  return local;
+}
+
+void SlabDecomposition::sum(std::span<Vec3> values) const {
+  const std::size_t n = values.size() * 3;
+  std::vector<Real> mine(n), all(n * std::size_t(m_ranks));
+  for (std::size_t k = 0; k < values.size(); ++k)
+    for (int a = 0; a < 3; ++a) mine[3 * k + std::size_t(a)] = values[k][a];
+  MPI_Allgather(mine.data(), checkedInt(n), realType(), all.data(), checkedInt(n), realType(), m_comm);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    Vec3 total = Vec3::Zero();
+    for (int q = 0; q < m_ranks; ++q)
+      for (int a = 0; a < 3; ++a) total[a] += all[std::size_t(q) * n + 3 * k + std::size_t(a)];
+    values[k] = total;
+  }
+}
+
+std::optional<GuardViolation> SlabDecomposition::agree(std::optional<GuardViolation> local) const {
+  int mine = local ? 1 : 0;
+  std::vector<int> flags(static_cast<std::size_t>(m_ranks));
+  MPI_Allgather(&mine, 1, MPI_INT, flags.data(), 1, MPI_INT, m_comm);
+  const auto first = std::find(flags.begin(), flags.end(), 1);
+  if (first == flags.end()) return std::nullopt;
+  const int root = static_cast<int>(first - flags.begin());
+  GuardViolation violation = root == m_rank ? *local : GuardViolation{};
+  for (std::string* text : {&violation.check, &violation.message}) {
+    int length = checkedInt(text->size());
+    MPI_Bcast(&length, 1, MPI_INT, root, m_comm);
+    text->resize(std::size_t(length));
+    MPI_Bcast(text->data(), length, MPI_CHAR, root, m_comm);
+  }
+  if (m_ranks > 1) violation.message += " (rank " + std::to_string(root) + ")";
+  return violation;
+}
+
+DecompositionStats SlabDecomposition::stats() const { return m_stats; }
+
+}  // namespace sph
