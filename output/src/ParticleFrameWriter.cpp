@@ -1,5 +1,7 @@
 #include "sph/output/ParticleFrameWriter.hpp"
 
+#include "sph/output/AtomicFile.hpp"
+
 #include "PolyDataFile.hpp"
 
 #include <algorithm>
@@ -83,6 +85,26 @@ void writeFluidVtp(const std::filesystem::path& path, const Simulation& simulati
   addScalars(polyData, "density", simulation.densities());
   addIds(polyData, "id", simulation.fluid().ids());
   writePolyDataAtomically(polyData, path);
+}
+
+void writeFluidPvtp(const std::filesystem::path& path, const std::vector<std::string>& pieces) {
+  // The arrays writeFluidVtp() writes, in its order and types.
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PPolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      "  <PPolyData GhostLevel=\"0\">\n"
+      "    <PPointData>\n"
+      "      <PDataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+      "      <PDataArray type=\"Float32\" Name=\"pressure\"/>\n"
+      "      <PDataArray type=\"Float32\" Name=\"density\"/>\n"
+      "      <PDataArray type=\"UInt32\" Name=\"id\"/>\n"
+      "    </PPointData>\n"
+      "    <PPoints>\n"
+      "      <PDataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+      "    </PPoints>\n";
+  for (const std::string& piece : pieces) xml += "    <Piece Source=\"" + piece + "\"/>\n";
+  xml += "  </PPolyData>\n</VTKFile>\n";
+  writeFileAtomically(path, xml);
 }
 
 void writeBoundaryVtp(const std::filesystem::path& path, const StaticBoundary& boundary) {

@@ -14,6 +14,7 @@
 
 #include "Checkpoint.hpp"
 #include "CommandLine.hpp"
+#include "ParallelRun.hpp"
 #include "RunPlots.hpp"
 #include "RunSummary.hpp"
 #include "SceneInstance.hpp"
@@ -134,20 +135,48 @@ int reportInterrupted(const std::string& name, const SceneRunner& runner, const 
   return 128 + report.interruptedBy;
 }
 
+/// What several ranks cannot do yet, as a bad-input line; empty if none.
+std::string parallelProblem(const RunSettings& run, const ParallelRun& parallel) {
+  if (parallel.ranks() == 1) return {};
+  if (run.checkpointEvery > 0 || !run.resumeFolder.empty())
+    return "--checkpoint-every and --resume run on one rank only for now (started on " +
+           std::to_string(parallel.ranks()) + " ranks)";
+  if (run.stateDigest) return "--state-digest digests one process's state: run it on one rank";
+  return {};
+}
+
+int runSceneOn(const ParallelRun& parallel, Scene& scene, int argc, char** argv);
+
 }  // namespace
 
 int runScene(Scene& scene, int argc, char** argv) {
+  ParallelRun parallel(argc, argv);
+  const std::string name(scene.info().name);
+  if (!parallel.problem().empty()) return reportBadInput(name, parallel.problem());
+  try {
+    return runSceneOn(parallel, scene, argc, argv);
+  } catch (const std::exception& e) {  // met on this rank only: the others must not wait for it
+    if (parallel.ranks() == 1) throw;
+    parallel.fail(name, e.what(), kExitRunError);
+  }
+}
+
+namespace {
+
+int runSceneOn(const ParallelRun& parallel, Scene& scene, int argc, char** argv) {
   const std::string name(scene.info().name);
   RunSettings run;
   scene.applyDefaults(run);
   if (const int code = parseSettings(scene, run, argc, argv); code >= 0) return code;
+  if (const std::string problem = parallelProblem(run, parallel); !problem.empty())
+    return reportBadInput(name, problem);
   const std::string record = parameterRecord(run, scene);
   std::shared_ptr<const std::string> payload;
   std::optional<SceneInstance> instance;
   std::optional<SceneRunner> runner;
   try {
     if (!run.resumeFolder.empty()) payload = readResume(name, run, record);
-    instance.emplace(scene, run);
+    instance.emplace(scene, run, parallel.decomposition());
     runner.emplace(name, *instance, scene.probes(*instance), run);
   } catch (const CheckpointError& e) {
     return reportBadInput(name, e.what());
@@ -158,28 +187,40 @@ int runScene(Scene& scene, int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     return reportRunError(name, "out of memory while building the scene: use a coarser --dx");
   }
-  printStart(name, *instance);
+  {
+    const Simulation::WholeFluid whole(instance->simulation());  // every rank's particles counted
+    printStart(name, *instance);
+  }
   catchStopSignals();
   SceneReport report;
   SceneValidation validation;
   try {
     report = runner->run(payload.get(), record);
+    const Simulation::WholeFluid whole(instance->simulation());  // validations and reports see all of it
     validation = scene.validate(*instance, report);
-    writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv));
+    if (parallel.root())
+      writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv));
     if (report.interruptedBy != 0) return reportInterrupted(name, *runner, run, report, instance->simulation());
   } catch (const CheckpointError& e) {
     return reportBadInput(name, e.what());
   } catch (const std::bad_alloc&) {
+    if (parallel.ranks() > 1) parallel.fail(name, "out of memory during the run", kExitRunError);
     return reportRunError(name, "out of memory during the run");
   } catch (const std::exception& e) {  // a full disk, a folder removed mid-run
+    if (parallel.ranks() > 1) parallel.fail(name, e.what(), kExitRunError);
     return reportRunError(name, e.what());
   }
   const Simulation& sim = instance->simulation();
   if (report.failure)
     return reportBlowUp(name, sim.stepCount(), sim.time(), report.failure->check, report.failure->message);
-  printEnd(name, *instance, report, validation, run.noOutput ? std::string() : runner->folder().string());
-  if (!run.noOutput && !run.noPlots) writeRunPlots(name, runner->folder());
+  {
+    const Simulation::WholeFluid whole(instance->simulation());
+    printEnd(name, *instance, report, validation, run.noOutput ? std::string() : runner->folder().string());
+  }
+  if (!run.noOutput && !run.noPlots && parallel.root()) writeRunPlots(name, runner->folder());
   return 0;
 }
+
+}  // namespace
 
 }  // namespace sph::scenes

@@ -48,11 +48,27 @@ SceneRunner::SceneRunner(std::string sceneName, SceneInstance& instance, ProbeSe
       m_frameInterval(1.0 / run.fps),
       m_bodyInterval(run.bodyRate ? 1.0 / *run.bodyRate : m_frameInterval),
       m_bodyForces(instance.hasBodyOutput() && instance.bodyRowsNeedBoundaryForces()),
-      m_interactive(::isatty(STDERR_FILENO) != 0) {
-  prepareOutputFolder(m_name, m_folder, run);
+      m_interactive(::isatty(STDERR_FILENO) != 0),
+      m_parallel(m_simulation.decomposition()),
+      m_root(!m_parallel || m_parallel->rank() == 0) {
+  // Rank 0 prepares the folder; every rank then hears whether it could.
+  std::optional<GuardViolation> problem;
+  try {
+    if (m_root) prepareOutputFolder(m_name, m_folder, run);
+  } catch (const std::invalid_argument& e) {
+    problem = GuardViolation{"invalid_argument", e.what()};
+  } catch (const std::exception& e) {
+    problem = GuardViolation{"runtime_error", e.what()};
+  }
+  if (m_parallel) problem = m_parallel->agree(problem);
+  if (problem) {
+    const std::string message = problem->message.substr(0, problem->message.rfind(" (rank "));
+    if (problem->check == "invalid_argument") throw std::invalid_argument(m_parallel ? message : problem->message);
+    throw std::runtime_error(m_parallel ? message : problem->message);
+  }
   if (writes()) output::ensureWritableFolder(m_folder);
   if (instance.hasBodyOutput())
-    m_bodies.emplace(m_folder, instance.bodyMeshes(), writes(),
+    m_bodies.emplace(m_folder, instance.bodyMeshes(), writes() && m_root,
                      run.dimensions == 2 ? instance.bodyStartPositions() : std::vector<Vec3>{});
   m_report.probeColumns = m_probeTable.columns();
 }
@@ -67,7 +83,7 @@ bool SceneRunner::finished() const {
 
 SceneReport SceneRunner::run(const std::string* resumePayload, const std::string& parameterRecord) {
   Simulation& sim = m_simulation;
-  if (writes() && m_run.writeBoundary) output::writeBoundaryVtp(m_folder / "boundary.vtp", sim.boundary());
+  if (writes() && m_root && m_run.writeBoundary) output::writeBoundaryVtp(m_folder / "boundary.vtp", sim.boundary());
   if (resumePayload) resume(*resumePayload);
   const double every = m_run.checkpointEvery;
   m_schedule.nextCheckpoint = every > 0 ? every * (std::floor(sim.time() / every) + 1) : 0;
@@ -117,9 +133,9 @@ void SceneRunner::finish() {
   // The final state, unless the guard rejected it or a signal stopped the
   // run (its checkpoint holds that state, and --resume goes on from it).
   if (!m_report.failure && m_report.interruptedBy == 0) writeFrame();
-  if (writes()) m_probeTable.flush();
+  if (writes() && m_root) m_probeTable.flush();
   if (m_bodies) m_bodies->flush();
-  if (writes() && m_report.frames > 0) {
+  if (writes() && m_root && m_report.frames > 0) {
     const Real dx = sim.parameters().particleSpacing;
     writeParaViewState(
         {m_folder, double(dx) / 2, m_instance.tank(), m_instance.hasBodyOutput(), m_run.writeBoundary, m_colourRanges});
@@ -175,11 +191,23 @@ void SceneRunner::sampleAfterStep(bool last) {
 void SceneRunner::writeFrame() {
   if (!writes()) return;
   const auto begin = std::chrono::steady_clock::now();
-  const std::string name = output::frameFileName("fluid", m_report.frames);
-  output::writeFluidVtp(m_folder / name, m_simulation);
-  m_series.add(m_simulation.time(), name);
-  m_colourRanges.add(m_simulation);
-  m_probeTable.flush();
+  std::string name = output::frameFileName("fluid", m_report.frames);
+  if (m_parallel) {  // a piece per rank, and rank 0's index of them
+    const std::string stem = name.substr(0, name.size() - 4);
+    std::vector<std::string> pieces;
+    for (int r = 0; r < m_parallel->ranks(); ++r) pieces.push_back(stem + "_" + std::to_string(r) + ".vtp");
+    output::writeFluidVtp(m_folder / pieces[std::size_t(m_parallel->rank())], m_simulation);
+    name = stem + ".pvtp";
+    if (m_root) output::writeFluidPvtp(m_folder / name, pieces);
+  } else {
+    output::writeFluidVtp(m_folder / name, m_simulation);
+  }
+  if (m_root) m_series.add(m_simulation.time(), name);
+  {
+    const Simulation::WholeFluid whole(m_simulation);  // the ranges of every rank's particles
+    m_colourRanges.add(m_simulation);
+  }
+  if (m_root) m_probeTable.flush();
   if (m_bodies) m_bodies->writeFrame(m_report.frames, m_simulation.time(), m_instance.bodySnapshots());
   ++m_report.frames;
   addSince(m_report.outputSeconds, begin);
@@ -187,6 +215,7 @@ void SceneRunner::writeFrame() {
 
 void SceneRunner::sampleProbes() {
   const auto begin = std::chrono::steady_clock::now();
+  const Simulation::WholeFluid whole(m_simulation);  // probes sample every rank's particles
   const FluidSampler sampler(m_simulation);
   std::vector<double> row{m_simulation.time()};
   if (m_probes.sample) {
@@ -194,11 +223,12 @@ void SceneRunner::sampleProbes() {
     row.insert(row.end(), values.begin(), values.end());
   }
   m_report.probeRows.push_back(row);
-  if (writes()) m_probeTable.addRow(row);
+  if (writes() && m_root) m_probeTable.addRow(row);
   addSince(m_report.outputSeconds, begin);
 }
 
 void SceneRunner::sampleDensityError() {
+  const Simulation::WholeFluid whole(m_simulation);
   const DensityErrorStats e = densityError(m_simulation);
   m_report.worstDensityError.max = std::max(m_report.worstDensityError.max, e.max);
   m_report.worstDensityError.mean = std::max(m_report.worstDensityError.mean, e.mean);

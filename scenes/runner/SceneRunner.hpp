@@ -112,6 +112,8 @@ class SceneRunner {
   double m_frameInterval, m_bodyInterval;
   bool m_bodyForces;  ///< body rows read recorded boundary forces
   bool m_interactive;
+  const Decomposition* m_parallel;  ///< nullptr on one process
+  bool m_root;                      ///< writes the files one process writes (rank 0)
   Schedule m_schedule;
   ColourRanges m_colourRanges;  ///< over the frames written, for view.pvsm
   SceneReport m_report;

@@ -106,7 +106,7 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
     };
     for (const Vec3& x : fluidPositions) extend(x);
     for (const Vec3& x : boundary().positions()) extend(x);
-    m_decomposition->distribute(m_fluid, region);
+    m_decomposition->distribute(m_fluid, region, m_parameters.supportRadius());
   }
   m_pipeline = buildPipeline();
   m_startEnergy = mechanicalEnergy();
@@ -237,11 +237,25 @@ double Simulation::mechanicalEnergy() const {
   const double own = double(m_fluid.mass()) * m_executor.deterministicSum(m_fluid.size(), [&](std::size_t i) {
     return 0.5 * v[i].cast<double>().squaredNorm() - g.dot(x[i].cast<double>() - origin);
   });
-  return m_decomposition ? m_decomposition->sum(own) : own;
+  return m_decomposition && !m_whole ? m_decomposition->sum(own) : own;
 }
 
 std::uint64_t Simulation::globalFluidCount() const {
-  return m_decomposition ? static_cast<std::uint64_t>(m_decomposition->sum(double(m_fluid.size()))) : m_fluid.size();
+  return m_decomposition && !m_whole ? static_cast<std::uint64_t>(m_decomposition->sum(double(m_fluid.size())))
+                                     : m_fluid.size();
+}
+
+Simulation::WholeFluid::WholeFluid(Simulation& simulation) : m_simulation(simulation) {
+  if (!simulation.m_decomposition || simulation.m_whole) return;
+  m_own = simulation.m_fluid.size();
+  simulation.m_decomposition->gatherAll(simulation.m_fluid);
+  simulation.m_whole = m_gathered = true;
+}
+
+Simulation::WholeFluid::~WholeFluid() {
+  if (!m_gathered) return;
+  m_simulation.m_fluid.store().resize(m_own);
+  m_simulation.m_whole = false;
 }
 
 std::optional<GuardViolation> Simulation::agree(std::optional<GuardViolation> local) const {

@@ -157,15 +157,7 @@ int main(int argc, char** argv) {
   Run serial;
   if (rank == 0) serial = runScene(options, nullptr);
   MPI_Barrier(MPI_COMM_WORLD);
-  double support = 0;
-  {
-    auto scene = makeScene(options.scene);
-    SceneInstance probe(*scene, options.run);  // the support radius the scene chooses
-    support = probe.simulation().parameters().supportRadius();
-  }
-  auto decomposition = [&] {
-    return std::make_shared<SlabDecomposition>(MPI_COMM_WORLD, SlabSettings{Real(support), 1.1});
-  };
+  auto decomposition = [] { return std::make_shared<SlabDecomposition>(MPI_COMM_WORLD); };
   const Run parallel = runScene(options, decomposition());
   const Run again = runScene(options, decomposition());
 

@@ -83,7 +83,27 @@ class Simulation {
   double time() const { return m_time; }
   /// nullptr on one process.
   const Decomposition* decomposition() const { return m_decomposition.get(); }
-  /// The fluid particles of every process (fluidCount() on one process).
+
+  /// Split among processes: while a WholeFluid lives, the Simulation of
+  /// every process holds the whole fluid (its own particles, then the other
+  /// processes' in rank order), so that probes, diagnostics, validations
+  /// and reports see all of it, as on one process. Build one on every
+  /// process at the same point (it exchanges every particle), and do not
+  /// step meanwhile. Nothing happens on one process, nor inside another.
+  class WholeFluid {
+   public:
+    explicit WholeFluid(Simulation& simulation);
+    ~WholeFluid();
+    WholeFluid(const WholeFluid&) = delete;
+    WholeFluid& operator=(const WholeFluid&) = delete;
+
+   private:
+    Simulation& m_simulation;
+    std::size_t m_own = 0;
+    bool m_gathered = false;
+  };
+  /// The fluid particles of every process (fluidCount() on one process, or
+  /// inside a WholeFluid).
   std::uint64_t globalFluidCount() const;
   /// Particles removed because they left an open tank over its walls (on all processes).
   std::size_t spilledCount() const { return m_spilled; }
@@ -175,6 +195,7 @@ class Simulation {
   Neighborhood m_neighbors;
   StepPipeline m_pipeline;
   std::shared_ptr<Decomposition> m_decomposition;
+  bool m_whole = false;         ///< a WholeFluid holds every process's particles here
   FieldId<Real> m_densityRate;  ///< D rho / Dt (continuity only)
 
   double m_startEnergy = 0;

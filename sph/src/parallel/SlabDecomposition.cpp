@@ -112,13 +112,13 @@ std::vector<int> exchangeCounts(MPI_Comm comm, const std::vector<std::vector<std
 }  // namespace
 
 SlabDecomposition::SlabDecomposition(MPI_Comm comm, SlabSettings settings) : m_comm(comm), m_settings(settings) {
-  if (!(settings.haloWidth > 0)) throw std::invalid_argument("the halo width must be positive");
   if (!(settings.rebalanceImbalance >= 1)) throw std::invalid_argument("the rebalance threshold must be >= 1");
   MPI_Comm_rank(comm, &m_rank);
   MPI_Comm_size(comm, &m_ranks);
   m_haloSend.resize(std::size_t(m_ranks));
   m_haloReceive.assign(std::size_t(m_ranks), 0);
   m_stats.ranks = m_ranks;
+  m_stats.rebalanceImbalance = settings.rebalanceImbalance;
 }
 
 int SlabDecomposition::ownerOf(Real coordinate) const {
@@ -162,7 +162,10 @@ void SlabDecomposition::placeCuts(const Fluid& fluid, bool global) {
   m_stats.cuts.assign(m_cuts.begin(), m_cuts.end());
 }
 
-void SlabDecomposition::distribute(Fluid& fluid, const Aabb& region) {
+void SlabDecomposition::distribute(Fluid& fluid, const Aabb& region, Real haloWidth) {
+  if (!(haloWidth > 0)) throw std::invalid_argument("the halo width must be positive");
+  m_haloWidth = haloWidth;
+  m_stats.haloWidth = haloWidth;
   const double begin = MPI_Wtime();
   // Every rank holds every particle: the same axis and borders everywhere.
   const auto x = fluid.positions();
@@ -229,7 +232,7 @@ void SlabDecomposition::buildHalo(Fluid& fluid) {
   const auto x = fluid.positions();
   // A particle is a ghost of every rank whose slab lies within the halo
   // width of it (a little more: the neighbour test's own rounding margin).
-  const Real reach = gridCellSizeFor(m_settings.haloWidth);
+  const Real reach = gridCellSizeFor(m_haloWidth);
   for (auto& list : m_haloSend) list.clear();
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     const Real c = x[i][m_axis];
@@ -258,11 +261,34 @@ void SlabDecomposition::exchange(Fluid& fluid, std::span<const std::string_view>
 }
 
 double SlabDecomposition::sum(double local) const {
-  std::vector<double> parts(static_cast<std::size_t>(m_ranks));
-  MPI_Allgather(&local, 1, MPI_DOUBLE, parts.data(), 1, MPI_DOUBLE, m_comm);
+  const std::vector<double> parts = allValues(local);
   double total = 0;
   for (const double part : parts) total += part;  // in rank order: the same everywhere
   return total;
+}
+
+std::size_t SlabDecomposition::gatherAll(Fluid& fluid) const {
+  if (fluid.ghostCount() != 0) throw std::logic_error("gatherAll() with ghosts present");
+  // Every rank sends all its own particles to every other.
+  std::vector<std::uint32_t> everyone(fluid.size());
+  std::iota(everyone.begin(), everyone.end(), 0u);
+  std::vector<std::vector<std::uint32_t>> lists(static_cast<std::size_t>(m_ranks), everyone);
+  lists[std::size_t(m_rank)].clear();
+  const std::vector<int> from = exchangeCounts(m_comm, lists);
+  ParticleStore& store = fluid.store();
+  const std::vector<std::size_t> fields = allFields(store);
+  const Packed packed = pack(store, fields, lists);
+  const std::size_t first = store.size();
+  const std::size_t others = std::accumulate(from.begin(), from.end(), std::size_t(0));
+  store.resize(first + others);
+  transfer(m_comm, store, fields, packed, from, first);
+  return others;
+}
+
+std::vector<double> SlabDecomposition::allValues(double local) const {
+  std::vector<double> values(static_cast<std::size_t>(m_ranks));
+  MPI_Allgather(&local, 1, MPI_DOUBLE, values.data(), 1, MPI_DOUBLE, m_comm);
+  return values;
 }
 
 double SlabDecomposition::max(double local) const {

@@ -8,6 +8,8 @@
 /// of the wall set or obstacle each particle samples) and `volume` [m^3].
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "sph/Simulation.hpp"
 
@@ -15,6 +17,11 @@ namespace sph::output {
 
 /// Throws std::runtime_error naming the file if it cannot be written.
 void writeFluidVtp(const std::filesystem::path& path, const Simulation& simulation);
+
+/// A fluid frame split among processes: the index file (.pvtp) ParaView
+/// opens as one dataset, naming `pieces` (one writeFluidVtp() file per
+/// process, relative to the index's folder) and the arrays they carry.
+void writeFluidPvtp(const std::filesystem::path& path, const std::vector<std::string>& pieces);
 
 void writeBoundaryVtp(const std::filesystem::path& path, const StaticBoundary& boundary);
 

@@ -34,6 +34,8 @@ namespace sph {
 /// What the decomposition did so far (run.json's "parallel").
 struct DecompositionStats {
   int ranks = 1;
+  double haloWidth = 0;              ///< [m]
+  double rebalanceImbalance = 0;     ///< own-count max / mean that moves the borders
   int axis = 0;                      ///< the slabs' axis (0 x, 1 y, 2 z)
   std::vector<double> cuts;          ///< slab borders along the axis [m], ranks - 1 of them
   std::uint64_t ownedParticles = 0;  ///< this rank's, now
@@ -53,8 +55,8 @@ class Decomposition {
 
   /// The fluid holds every particle (each rank built the same): keeps this
   /// rank's share. `region`: where the fluid can go (the walls' and the
-  /// fluid's bounding box).
-  virtual void distribute(Fluid& fluid, const Aabb& region) = 0;
+  /// fluid's bounding box); `haloWidth`: the support radius [m].
+  virtual void distribute(Fluid& fluid, const Aabb& region, Real haloWidth) = 0;
   /// Sends the own particles that left this rank's domain to their new
   /// owners and appends those that arrived; moves the borders first when the
   /// load imbalance passed its limit. No ghosts may be present.
@@ -64,9 +66,16 @@ class Decomposition {
   /// Refreshes the ghosts' `fields` (names of the fluid's store) from their owners.
   virtual void exchange(Fluid& fluid, std::span<const std::string_view> fields) = 0;
 
+  /// Appends every other rank's particles (all fields), in rank order, to
+  /// the own ones; returns how many (Simulation::WholeFluid). No ghosts may
+  /// be present.
+  virtual std::size_t gatherAll(Fluid& fluid) const = 0;
+
   /// The reductions: the same on every rank.
   virtual double sum(double local) const = 0;
   virtual double max(double local) const = 0;
+  /// Every rank's value, in rank order.
+  virtual std::vector<double> allValues(double local) const = 0;
   /// Element by element, the ranks' vectors (the same length) summed in rank order.
   virtual void sum(std::span<Vec3> values) const = 0;
   /// The violation of the lowest rank that has one, on every rank.

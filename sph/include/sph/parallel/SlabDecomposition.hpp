@@ -29,7 +29,6 @@
 namespace sph {
 
 struct SlabSettings {
-  Real haloWidth = 0;  ///< the support radius [m]
   /// Own-count max / mean above which the borders move (docs/scaling.md:
   /// measured cost of a rebalance against the time lost to the imbalance).
   double rebalanceImbalance = 1.1;
@@ -37,20 +36,22 @@ struct SlabSettings {
 
 class SlabDecomposition final : public Decomposition {
  public:
-  /// Throws std::invalid_argument for a halo width <= 0.
-  SlabDecomposition(MPI_Comm comm, SlabSettings settings);
+  /// Throws std::invalid_argument for a rebalance threshold below 1.
+  explicit SlabDecomposition(MPI_Comm comm, SlabSettings settings = {});
 
   int rank() const override { return m_rank; }
   int ranks() const override { return m_ranks; }
   /// Throws std::invalid_argument, on every rank alike, when a rank would
-  /// own no particle.
-  void distribute(Fluid& fluid, const Aabb& region) override;
+  /// own no particle or the halo width is not positive.
+  void distribute(Fluid& fluid, const Aabb& region, Real haloWidth) override;
   void migrate(Fluid& fluid) override;
   void buildHalo(Fluid& fluid) override;
   void exchange(Fluid& fluid, std::span<const std::string_view> fields) override;
+  std::size_t gatherAll(Fluid& fluid) const override;
 
   double sum(double local) const override;
   double max(double local) const override;
+  std::vector<double> allValues(double local) const override;
   void sum(std::span<Vec3> values) const override;
   std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const override;
 
@@ -70,6 +71,7 @@ class SlabDecomposition final : public Decomposition {
   MPI_Comm m_comm;
   int m_rank = 0, m_ranks = 1;
   SlabSettings m_settings;
+  Real m_haloWidth = 0;
   int m_axis = 0;
   std::vector<Real> m_cuts;  ///< ranks - 1 borders, ascending
   /// The halo: own particles sent to each rank, ghosts received from each.
