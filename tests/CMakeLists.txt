@@ -400,4 +400,22 @@ if(SPH_WITH_MPI)
     set_tests_properties(mpi_${name}_np${ranks} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600
       ENVIRONMENT "${mpi_environment}")
   endforeach()
+  if(SPH_BUILD_SCENES)
+    # A whole default run on 2 ranks against one process, through the scene
+    # executable: the scene's own validation metric within a small part of
+    # its error against the experiment (dam-break: front RMS 0.17 Z; the
+    # ranks may differ by 0.01 Z), the .pvtp frames and run.json.
+    add_test(NAME mpi_scene_dam_break_np2
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_scene_run.sh 2 0.01 front_rms_error_Z ${CMAKE_BINARY_DIR} dam-break)
+    # Bad input on several ranks: one line, exit 2, no hang.
+    add_test(NAME mpi_bad_input_empty_rank
+      COMMAND ${check} 2 "12 ranks for 10 fluid particles leave rank"
+              ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 12 $<TARGET_FILE:dam-break>
+              --dx 0.02 --column-width 0.04 --column-height 0.1 --no-output)
+    add_test(NAME mpi_bad_input_checkpoint
+      COMMAND ${check} 2 "--checkpoint-every and --resume run on one rank only"
+              ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> --checkpoint-every 0.1)
+    set_tests_properties(mpi_scene_dam_break_np2 mpi_bad_input_empty_rank mpi_bad_input_checkpoint PROPERTIES
+      LABELS mpi PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "${mpi_environment}")
+  endif()
 endif()

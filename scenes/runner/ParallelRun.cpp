@@ -28,11 +28,17 @@ int launcherRanks() {
 ParallelRun::ParallelRun(int& argc, char**& argv) {
   const int asked = launcherRanks();
 #ifdef SPH_WITH_MPI
-  if (asked > 0) {
+  int started = 0;
+  MPI_Initialized(&started);
+  if (asked > 0 && !started) {
     MPI_Init(&argc, &argv);
     m_mpi = true;
     MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
     MPI_Comm_size(MPI_COMM_WORLD, &m_ranks);
+    MPI_Comm here;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &here);
+    MPI_Comm_size(here, &m_ranksHere);
+    MPI_Comm_free(&here);
   }
 #else
   static_cast<void>(argc);

@@ -30,6 +30,8 @@ class ParallelRun {
   int rank() const { return m_rank; }
   int ranks() const { return m_ranks; }
   bool root() const { return m_rank == 0; }
+  /// The ranks on this machine (this one included).
+  int ranksHere() const { return m_ranksHere; }
   /// Why this process cannot run as it was started (several ranks, but a
   /// build without MPI); empty when it can.
   const std::string& problem() const { return m_problem; }
@@ -40,7 +42,7 @@ class ParallelRun {
   [[noreturn]] void fail(const std::string& scene, const std::string& message, int code) const;
 
  private:
-  int m_rank = 0, m_ranks = 1;
+  int m_rank = 0, m_ranks = 1, m_ranksHere = 1;
   bool m_mpi = false;
   int m_stderr = -1;  ///< the real stderr of a quiet rank
   std::string m_problem;

@@ -89,6 +89,38 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
   return j;
 }
 
+nlohmann::json parallelSummary(const Simulation& simulation) {
+  const Decomposition* parallel = simulation.decomposition();
+  nlohmann::json j;
+  j["ranks"] = parallel ? parallel->ranks() : 1;
+  j["threads_per_rank"] = simulation.executor().threads();
+  if (!parallel) return j;
+  const DecompositionStats s = parallel->stats();
+  auto perRank = [&](double value) { return parallel->allValues(value); };
+  const std::vector<double> owned = perRank(double(s.ownedParticles));
+  double total = 0, largest = 0;
+  for (const double n : owned) total += n, largest = std::max(largest, n);
+  j["decomposition"] = "slabs";
+  j["axis"] = std::string(1, "xyz"[s.axis]);
+  j["cuts_m"] = s.cuts;
+  j["halo_width_m"] = s.haloWidth;
+  j["particles_per_rank"] = owned;
+  j["imbalance"] = total > 0 ? largest / (total / double(owned.size())) : 0.0;
+  j["rebalance_above_imbalance"] = s.rebalanceImbalance;
+  j["rebalances"] = s.rebalances;
+  j["ghosts_per_rank"] = perRank(double(s.ghostParticles));
+  j["halo_bytes_sent_per_rank"] = perRank(double(s.haloBytesSent));
+  j["halo_seconds_per_rank"] = perRank(s.haloSeconds);
+  j["migrated_particles_per_rank"] = perRank(double(s.migratedParticles));
+  j["migrate_seconds_per_rank"] = perRank(s.migrateSeconds);
+  j["halo_bytes_per_step"] = simulation.stepCount() > 0 ? [&] {
+    double bytes = 0;
+    for (const double b : perRank(double(s.haloBytesSent))) bytes += b;
+    return bytes / double(simulation.stepCount());
+  }() : 0.0;
+  return j;
+}
+
 nlohmann::json runSummary(const std::string& scene, const SceneInstance& instance, const RunSettings& run,
                           const SceneReport& report) {
   const Simulation& sim = instance.simulation();
@@ -144,7 +176,10 @@ void printStart(const std::string& scene, const SceneInstance& instance) {
   if (instance.world())
     std::printf(", %zu particles on %zu bod%s", sim.bodies().size(), instance.world()->bodyCount(),
                 instance.world()->bodyCount() == 1 ? "y" : "ies");
-  std::printf(", dx %.4g m, %d thread(s)\n", double(sim.parameters().particleSpacing), sim.executor().threads());
+  std::printf(", dx %.4g m, %d thread(s)", double(sim.parameters().particleSpacing), sim.executor().threads());
+  if (const Decomposition* parallel = sim.decomposition())
+    std::printf(" on each of %d MPI ranks (slabs along %c)", parallel->ranks(), "xyz"[parallel->stats().axis]);
+  std::printf("\n");
   const ParameterChoice& choice = instance.parameterChoice();
   std::printf("%s: %s\n", scene.c_str(), choice.summary().c_str());
   std::fflush(stdout);

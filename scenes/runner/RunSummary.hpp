@@ -26,6 +26,11 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& choice);
 nlohmann::json runSummary(const std::string& scene, const SceneInstance& instance, const RunSettings& run,
                           const SceneReport& report);
 
+/// run.json's "parallel": ranks, threads, each rank's particles, ghosts,
+/// halo bytes and seconds, the imbalance, the slabs. Every rank must call
+/// it (it gathers from each); on one process {"ranks": 1, ...}.
+nlohmann::json parallelSummary(const Simulation& simulation);
+
 /// The start: particle counts, spacing, threads; the parameter choice, and
 /// each of its warnings once on stderr.
 void printStart(const std::string& scene, const SceneInstance& instance);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -106,9 +107,10 @@ nlohmann::json provenance() {
 
 void writeRunJson(const SceneRunner& runner, const std::string& name, Scene& scene, const SceneInstance& instance,
                   const RunSettings& run, const SceneReport& report, const SceneValidation& validation,
-                  const std::string& command) {
+                  const std::string& command, const nlohmann::json& parallel) {
   if (run.noOutput) return;
   nlohmann::json j = runSummary(name, instance, run, report);
+  j["parallel"] = parallel;
   j["command_line"] = command;
   j["flags_given"] = run.givenFlags;
   j["made"] = provenance();
@@ -170,6 +172,16 @@ int runSceneOn(const ParallelRun& parallel, Scene& scene, int argc, char** argv)
   if (const int code = parseSettings(scene, run, argc, argv); code >= 0) return code;
   if (const std::string problem = parallelProblem(run, parallel); !problem.empty())
     return reportBadInput(name, problem);
+  if (parallel.ranks() > 1) {  // the cores of each machine shared among its ranks
+    const int cores = std::max(1, int(std::thread::hardware_concurrency()));
+    const bool given = std::find(run.givenFlags.begin(), run.givenFlags.end(), "--threads") != run.givenFlags.end();
+    if (!given) run.threads = std::max(1, cores / parallel.ranksHere());
+    if (given && run.threads * parallel.ranksHere() > cores)
+      std::fprintf(stderr,
+                   "%s: warning: %d ranks here x --threads %d is more than this machine's %d cores: expect a slower "
+                   "run\n",
+                   name.c_str(), parallel.ranksHere(), run.threads, cores);
+  }
   const std::string record = parameterRecord(run, scene);
   std::shared_ptr<const std::string> payload;
   std::optional<SceneInstance> instance;
@@ -196,10 +208,11 @@ int runSceneOn(const ParallelRun& parallel, Scene& scene, int argc, char** argv)
   SceneValidation validation;
   try {
     report = runner->run(payload.get(), record);
+    const nlohmann::json parallelJson = parallelSummary(instance->simulation());  // on every rank
     const Simulation::WholeFluid whole(instance->simulation());  // validations and reports see all of it
     validation = scene.validate(*instance, report);
     if (parallel.root())
-      writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv));
+      writeRunJson(*runner, name, scene, *instance, run, report, validation, commandLine(argc, argv), parallelJson);
     if (report.interruptedBy != 0) return reportInterrupted(name, *runner, run, report, instance->simulation());
   } catch (const CheckpointError& e) {
     return reportBadInput(name, e.what());
