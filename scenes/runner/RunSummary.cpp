@@ -109,6 +109,9 @@ nlohmann::json parallelSummary(const Simulation& simulation) {
   j["rebalance_above_imbalance"] = s.rebalanceImbalance;
   j["rebalances"] = s.rebalances;
   j["ghosts_per_rank"] = perRank(double(s.ghostParticles));
+  j["mean_ghosts_per_rank"] = perRank(s.halos > 0 ? double(s.ghostSum) / double(s.halos) : 0.0);
+  j["whole_fluid_gathers"] = s.gathers;
+  j["whole_fluid_gather_seconds_per_rank"] = perRank(s.gatherSeconds);
   j["halo_bytes_sent_per_rank"] = perRank(double(s.haloBytesSent));
   j["halo_seconds_per_rank"] = perRank(s.haloSeconds);
   j["migrated_particles_per_rank"] = perRank(double(s.migratedParticles));

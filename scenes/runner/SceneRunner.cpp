@@ -228,7 +228,6 @@ void SceneRunner::sampleProbes() {
 }
 
 void SceneRunner::sampleDensityError() {
-  const Simulation::WholeFluid whole(m_simulation);
   const DensityErrorStats e = densityError(m_simulation);
   m_report.worstDensityError.max = std::max(m_report.worstDensityError.max, e.max);
   m_report.worstDensityError.mean = std::max(m_report.worstDensityError.mean, e.mean);

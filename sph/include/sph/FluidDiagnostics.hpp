@@ -1,5 +1,7 @@
 #pragma once
-/// Whole-fluid measures used by scenes, tests and the run summary.
+/// Whole-fluid measures used by scenes, tests and the run summary. Split
+/// among processes, each is over all of them (call it on every process), or
+/// over what this one holds inside a Simulation::WholeFluid.
 ///
 /// Density error is compression only: e_i = max(rho_i / rho0 - 1, 0). Particles
 /// at the free surface have incomplete kernel support and a summation density

@@ -102,6 +102,8 @@ class Simulation {
     std::size_t m_own = 0;
     bool m_gathered = false;
   };
+  /// Inside a WholeFluid: this process holds every particle.
+  bool holdsWholeFluid() const { return m_whole; }
   /// The fluid particles of every process (fluidCount() on one process, or
   /// inside a WholeFluid).
   std::uint64_t globalFluidCount() const;

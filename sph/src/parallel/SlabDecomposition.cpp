@@ -249,6 +249,8 @@ void SlabDecomposition::buildHalo(Fluid& fluid) {
   m_stats.haloBytesSent +=
       transfer(m_comm, fluid.store(), fields, pack(fluid.store(), fields, m_haloSend), m_haloReceive, first);
   m_stats.ghostParticles = ghosts;
+  m_stats.ghostSum += ghosts;
+  ++m_stats.halos;
   m_stats.haloSeconds += MPI_Wtime() - begin;
 }
 
@@ -269,6 +271,7 @@ double SlabDecomposition::sum(double local) const {
 
 std::size_t SlabDecomposition::gatherAll(Fluid& fluid) const {
   if (fluid.ghostCount() != 0) throw std::logic_error("gatherAll() with ghosts present");
+  const double begin = MPI_Wtime();
   // Every rank sends all its own particles to every other.
   std::vector<std::uint32_t> everyone(fluid.size());
   std::iota(everyone.begin(), everyone.end(), 0u);
@@ -282,6 +285,8 @@ std::size_t SlabDecomposition::gatherAll(Fluid& fluid) const {
   const std::size_t others = std::accumulate(from.begin(), from.end(), std::size_t(0));
   store.resize(first + others);
   transfer(m_comm, store, fields, packed, from, first);
+  m_gatherSeconds += MPI_Wtime() - begin;
+  ++m_gathers;
   return others;
 }
 
@@ -328,6 +333,11 @@ std::optional<GuardViolation> SlabDecomposition::agree(std::optional<GuardViolat
   return violation;
 }
 
-DecompositionStats SlabDecomposition::stats() const { return m_stats; }
+DecompositionStats SlabDecomposition::stats() const {
+  DecompositionStats stats = m_stats;
+  stats.gatherSeconds = m_gatherSeconds;
+  stats.gathers = m_gathers;
+  return stats;
+}
 
 }  // namespace sph

@@ -40,11 +40,15 @@ struct DecompositionStats {
   std::vector<double> cuts;          ///< slab borders along the axis [m], ranks - 1 of them
   std::uint64_t ownedParticles = 0;  ///< this rank's, now
   std::uint64_t ghostParticles = 0;  ///< this rank's, at the last halo
+  std::uint64_t halos = 0;           ///< halos built (one per step)
+  std::uint64_t ghostSum = 0;        ///< ghosts over all halos
   std::uint64_t haloBytesSent = 0;   ///< ghost fields sent by this rank (all exchanges)
   std::uint64_t migratedParticles = 0;
   std::uint64_t rebalances = 0;
   double haloSeconds = 0;     ///< halo builds and exchanges on this rank [s]
   double migrateSeconds = 0;  ///< migration and rebalancing [s]
+  double gatherSeconds = 0;   ///< gatherAll(): the whole fluid for probes and reports [s]
+  std::uint64_t gathers = 0;
 };
 
 class Decomposition {

@@ -78,6 +78,8 @@ class SlabDecomposition final : public Decomposition {
   std::vector<std::vector<std::uint32_t>> m_haloSend;
   std::vector<int> m_haloReceive;
   DecompositionStats m_stats;
+  mutable double m_gatherSeconds = 0;  ///< gatherAll() is const: a reduction, not a change of the split
+  mutable std::uint64_t m_gathers = 0;
 };
 
 }  // namespace sph
