@@ -1,5 +1,12 @@
 include(GoogleTest)
 
+# mpirun's environment for the tests of label `mpi`:
+# Root in CI containers; no shared-memory single copy there (no ptrace);
+# idle ranks yield the cores to the working ones; ranks on this machine
+# only (the isolated launcher, no ssh).
+set(mpi_environment
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm=isolated")
+
 # One executable per label; ctest -L <label> runs a layer's tests.
 # Tests of labels `fluid` and `coupling` run on 2 threads: ctest reserves 2 processors for
 # each, so that `ctest -j2` never oversubscribes the cores (OpenMP threads
@@ -104,6 +111,7 @@ if(SPH_BUILD_SCENES)
     "dam-break|--relaxation is an iterative solver's|--relaxation 0.7 --solver wcsph"
     "dam-break|--relaxation|--relaxation 0 --solver dfsph"
     "dam-break|--warm-start|--warm-start 1.5 --solver dfsph"
+    "dam-break|--rebalance-above|--rebalance-above 0.5"
     "hydrostatic-tank|--sound-speed|--sound-speed 20 --solver dfsph"
     "dam-break|--wall-friction|--wall-friction no-slip"
     "dam-break|--density-diffusion|--density-diffusion fourtakas2019"
@@ -295,6 +303,18 @@ if(SPH_BUILD_SCENES)
             $<TARGET_FILE:hydrostatic-tank> --dx 0.05 --sound-speed 1.5 --alpha 0.1 --threads 1 --fps 100)
   set_tests_properties(stability_blow_up_keeps_output_dam_break_no_viscosity stability_blow_up_keeps_output_tank_slow_sound
     PROPERTIES LABELS stability)
+  if(SPH_WITH_MPI)  # the same on 2 ranks: every rank stops at the same step, rank 0 says it once
+    add_test(NAME mpi_blow_up_keeps_output_dam_break_no_viscosity
+      COMMAND ${blow_up} ${CMAKE_CURRENT_BINARY_DIR}/mpi/blow-up-dam-break
+              ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> --dx 0.005715 --alpha 0
+              --threads 1 --fps 100)
+    add_test(NAME mpi_blow_up_keeps_output_tank_slow_sound
+      COMMAND ${blow_up} ${CMAKE_CURRENT_BINARY_DIR}/mpi/blow-up-tank
+              ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:hydrostatic-tank> --dx 0.05
+              --sound-speed 1.5 --alpha 0.1 --threads 1 --fps 100)
+    set_tests_properties(mpi_blow_up_keeps_output_dam_break_no_viscosity mpi_blow_up_keeps_output_tank_slow_sound
+      PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "${mpi_environment}")
+  endif()
 
   # SIGTERM and SIGINT stop a run after a whole step with a checkpoint, a
   # run.json marked interrupted and exit 143/130; --resume then gives the
@@ -362,11 +382,6 @@ if(SPH_WITH_MPI)
   add_executable(mpi_equivalence mpi/MpiEquivalence.cpp)
   target_link_libraries(mpi_equivalence PRIVATE scene_common coupling output)
   sph_trap_fp_exceptions(mpi_equivalence)
-  # Root in CI containers; no shared-memory single copy there (no ptrace);
-  # idle ranks yield the cores to the working ones; ranks on this machine
-  # only (the isolated launcher, no ssh).
-  set(mpi_environment
-    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm=isolated")
   # name|ranks|steps|scene and flags|position tolerance [m]. The sums of
   # neighbours run in another order on N ranks (other lists, ghosts last),
   # so the results differ from one process's in the last bits:
@@ -415,7 +430,13 @@ if(SPH_WITH_MPI)
     add_test(NAME mpi_bad_input_checkpoint
       COMMAND ${check} 2 "--checkpoint-every and --resume run on one rank only"
               ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> --checkpoint-every 0.1)
-    set_tests_properties(mpi_scene_dam_break_np2 mpi_bad_input_empty_rank mpi_bad_input_checkpoint PROPERTIES
+    # A failure on one rank ends all of them, with one line naming it.
+    add_test(NAME mpi_rank_failure_ends_every_rank
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_failure.sh ${CMAKE_CURRENT_BINARY_DIR}/mpi/rank-failure
+              ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> --dx 0.004 --threads 1
+              --no-plots)
+    set_tests_properties(mpi_scene_dam_break_np2 mpi_bad_input_empty_rank mpi_bad_input_checkpoint
+      mpi_rank_failure_ends_every_rank PROPERTIES
       LABELS mpi PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "${mpi_environment}")
   endif()
 endif()

@@ -39,7 +39,8 @@ def read_frame(path, density_array):
     import numpy
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
-    reader = vtk.vtkXMLPolyDataReader() if path.suffix == ".vtp" else vtk.vtkPolyDataReader()
+    readers = {".vtp": vtk.vtkXMLPolyDataReader, ".pvtp": vtk.vtkXMLPPolyDataReader}  # .pvtp: a run on MPI ranks
+    reader = readers.get(path.suffix, vtk.vtkPolyDataReader)()
     reader.SetFileName(str(path))
     reader.Update()
     data = reader.GetOutput()

@@ -28,9 +28,10 @@ def fail(message):
 
 
 def read_polydata(path):
-    reader = vtk.vtkXMLPolyDataReader()
+    # .pvtp: the index of a frame written in pieces by MPI ranks.
+    reader = vtk.vtkXMLPPolyDataReader() if path.endswith(".pvtp") else vtk.vtkXMLPolyDataReader()
     if not reader.CanReadFile(path):
-        fail(f"cannot read '{path}' as a VTK PolyData (.vtp) file")
+        fail(f"cannot read '{path}' as a VTK PolyData (.vtp or .pvtp) file")
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()

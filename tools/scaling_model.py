@@ -30,23 +30,27 @@ import json
 import math
 from pathlib import Path
 
-# Measured on this project's 2-core machine (docs/scaling.md): the 96k dam
-# break, WCSPH, one thread: particle updates per second per core.
-UPDATES_PER_CORE = 1.6e6
+# Measured on this project's 2-core machine (docs/scaling.md), the 96k dam
+# break on 2 cores: particle steps per second per core (WCSPH 96k x 300
+# steps in 10 s; DFSPH 96k x 91 steps in 18.8 s, ~30 Jacobi exchanges a step).
+UPDATES_PER_CORE = {"wcsph": 1.6e6, "dfsph": 0.23e6}
 # Bytes per ghost per step: WCSPH with the summation density, counted in
 # run.json (halo build 48 B + position 12 B + forces 32 B = 92 B; measured
-# 91.5 B); DFSPH at ~11 + ~2 Jacobi iterations a step (build 64 B + factors
-# 16 B + forces 32 B + 16 B per iteration and warm start).
-BYTES_PER_GHOST = {"wcsph": 92.0, "dfsph": 64 + 16 + 32 + 16 * 16}
+# 92.0 B); DFSPH with 30 exchanges of v and s a step, as measured at the
+# start of the 96k dam break (build 64 B + factors 16 B + forces 32 B + 16 B
+# per exchange: 592 B; measured 599 B).
+DFSPH_EXCHANGES = 30
+BYTES_PER_GHOST = {"wcsph": 92.0, "dfsph": 64 + 16 + 32 + 16 * DFSPH_EXCHANGES}
 # Exchanges and reductions per step, counted in the code (Simulation.cpp,
 # DivergenceFreeSph.cpp, SlabDecomposition.cpp).
-EXCHANGES = {"wcsph": 4, "dfsph": 4 + 2 * 16}
-REDUCTIONS = {"wcsph": 10, "dfsph": 10 + 2 * 16}
+EXCHANGES = {"wcsph": 4, "dfsph": 4 + 2 * DFSPH_EXCHANGES}
+REDUCTIONS = {"wcsph": 10, "dfsph": 10 + 2 * DFSPH_EXCHANGES}
 SUPPORT = 2.0  # k = r_c / dx (cubic spline default)
 # Work per ghost per step on its rank (packing, unpacking, binning in the
-# neighbour grid), measured here: the halo seconds of the 96k dam break on
-# 2 ranks over its ghosts (docs/scaling.md).
-SECONDS_PER_GHOST = 75e-9
+# neighbour grid), measured here: the lesser rank's halo seconds of the 96k
+# dam break on 2 ranks over its ghost-steps (docs/scaling.md): WCSPH
+# 0.16 s / (300 x 9,542), DFSPH 0.31 s / (91 x 8,682).
+SECONDS_PER_GHOST = {"wcsph": 56e-9, "dfsph": 390e-9}
 # A cluster network: InfiniBand HDR100-like.
 LATENCY = 2e-6  # s per message
 BANDWIDTH = 12e9  # bytes/s per rank
@@ -70,7 +74,7 @@ def ghosts_cubes(n_total, ranks, k=SUPPORT):
 
 def efficiency(n_total, ranks, solver, layout):
     own = n_total / ranks
-    compute = own / UPDATES_PER_CORE
+    compute = own / UPDATES_PER_CORE[solver]
     if ranks == 1:
         return 1.0, 0.0, 0.0
     ghosts = ghosts_slabs(n_total, ranks) if layout == "slabs" else ghosts_cubes(n_total, ranks)
@@ -78,7 +82,7 @@ def efficiency(n_total, ranks, solver, layout):
     messages = ranks if layout == "slabs" else 26  # Alltoallv today; neighbour messages next
     halo = halo_bytes / BANDWIDTH + EXCHANGES[solver] * messages * LATENCY
     sums = REDUCTIONS[solver] * math.log2(ranks) * LATENCY
-    return compute / (compute + ghosts * SECONDS_PER_GHOST + halo + sums), ghosts / own, halo_bytes
+    return compute / (compute + ghosts * SECONDS_PER_GHOST[solver] + halo + sums), ghosts / own, halo_bytes
 
 
 def table(solver, layout):

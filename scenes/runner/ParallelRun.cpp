@@ -67,9 +67,11 @@ ParallelRun::~ParallelRun() {
   if (m_stderr >= 0) ::close(m_stderr);
 }
 
-std::shared_ptr<Decomposition> ParallelRun::decomposition() const {
+std::shared_ptr<Decomposition> ParallelRun::decomposition(double rebalanceAbove) const {
 #ifdef SPH_WITH_MPI
-  if (m_ranks > 1) return std::make_shared<SlabDecomposition>(MPI_COMM_WORLD);
+  if (m_ranks > 1) return std::make_shared<SlabDecomposition>(MPI_COMM_WORLD, SlabSettings{rebalanceAbove});
+#else
+  static_cast<void>(rebalanceAbove);
 #endif
   return nullptr;
 }

@@ -35,8 +35,9 @@ class ParallelRun {
   /// Why this process cannot run as it was started (several ranks, but a
   /// build without MPI); empty when it can.
   const std::string& problem() const { return m_problem; }
-  /// The decomposition over the ranks; nullptr for one.
-  std::shared_ptr<Decomposition> decomposition() const;
+  /// The decomposition over the ranks, moving its borders above
+  /// `rebalanceAbove` (SlabSettings); nullptr for one rank.
+  std::shared_ptr<Decomposition> decomposition(double rebalanceAbove) const;
   /// Prints "<scene>: error: rank R: <message>" (the real stderr, on any
   /// rank) and ends every rank's process with `code`.
   [[noreturn]] void fail(const std::string& scene, const std::string& message, int code) const;

@@ -1,6 +1,7 @@
 #include "RunSettings.hpp"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "sph/solvers/PressureSolver.hpp"
@@ -117,6 +118,12 @@ void RunSettings::declare(SettingVisitor& v) {
          {"--no-plots", "", "skip the PNG plots of the probes against the reference data (<out>/plots/)", K::Run});
   v.flag(writeBoundary, {"--write-boundary", "", "also write the boundary particles (boundary.vtp)", K::Run});
   v.integer(threads, {"--threads", "", "OpenMP threads, 0 = all cores", K::Run}, 0, 1024);
+  v.number(rebalanceAbove,
+           {"--rebalance-above", "",
+            "on several MPI ranks: move the slab borders when the largest rank's particle count passes this many "
+            "times the mean, >= 1 (docs/scaling.md)",
+            K::Run},
+           Range{1, std::numeric_limits<double>::infinity(), false, false});
   v.count(maxSteps,
           {"--max-steps", "", "stop after this many steps, counting those before a checkpoint (0: no limit)", K::Run});
   v.number(bodyRate, {"--body-rate", "", "rows of bodies.csv per simulated second (default: one per frame)", K::Run},

@@ -60,6 +60,7 @@ struct RunSettings {
   std::uint64_t maxSteps = 0;      ///< --max-steps, 0 = no limit
   std::optional<double> bodyRate;  ///< --body-rate, rows of bodies.csv per simulated second
   double checkpointEvery = 0;      ///< --checkpoint-every [simulated s], 0 = none
+  double rebalanceAbove = 1.1;     ///< --rebalance-above: MPI ranks' load max / mean that moves the slabs
   std::string resumeFolder;        ///< --resume DIR
   bool stateDigest = false;        ///< --state-digest
   /// The flags the command line gave (not a setting: the parser fills it).

@@ -188,7 +188,7 @@ int runSceneOn(const ParallelRun& parallel, Scene& scene, int argc, char** argv)
   std::optional<SceneRunner> runner;
   try {
     if (!run.resumeFolder.empty()) payload = readResume(name, run, record);
-    instance.emplace(scene, run, parallel.decomposition());
+    instance.emplace(scene, run, parallel.decomposition(run.rebalanceAbove));
     runner.emplace(name, *instance, scene.probes(*instance), run);
   } catch (const CheckpointError& e) {
     return reportBadInput(name, e.what());

@@ -194,7 +194,12 @@ std::optional<GuardViolation> Simulation::step() {
   StepContext ctx = context();
   for (const Stage& stage : m_pipeline) {
     ScopedPhaseTimer timer(m_profile, stage.phase);
-    if (auto violation = stage.run(ctx)) return violation;
+    if (auto violation = stage.run(ctx)) {
+      // A stage before the guard stopped the step: no ghosts outlive it either.
+      m_fluid.dropGhosts();
+      m_neighbors.attachHalo(nullptr, nullptr);
+      return violation;
+    }
   }
   return std::nullopt;
 }
