@@ -427,16 +427,27 @@ if(SPH_WITH_MPI)
       COMMAND ${check} 2 "12 ranks for 10 fluid particles leave rank"
               ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 12 $<TARGET_FILE:dam-break>
               --dx 0.02 --column-width 0.04 --column-height 0.1 --no-output)
-    add_test(NAME mpi_bad_input_checkpoint
-      COMMAND ${check} 2 "--checkpoint-every and --resume run on one rank only"
-              ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> --checkpoint-every 0.1)
+    # Checkpoints on 2 ranks: a run stopped and resumed on 2 ranks writes the
+    # same frames and probes, bit for bit, as one that was not; another rank
+    # count is refused with one line.
+    file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/mpi/dam-break-on-2-ranks
+      CONTENT "#!/bin/sh\nexec ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> \"$@\"\n"
+      FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+    add_test(NAME mpi_resume_dam_break_np2
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/run_pair.sh resume $<TARGET_FILE:compare_runs>
+              ${CMAKE_CURRENT_BINARY_DIR}/mpi/dam-break-on-2-ranks ${CMAKE_CURRENT_BINARY_DIR}/mpi/resume 0
+              "--checkpoint-every 0.05 --max-steps 2000" -- --dx 0.004 --threads 1 --no-plots)
+    add_test(NAME mpi_resume_needs_the_same_ranks
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_resume_ranks.sh ${CMAKE_CURRENT_BINARY_DIR}/mpi/resume-ranks
+              ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:dam-break> --dx 0.004 --threads 1 --no-plots)
+    set_tests_properties(mpi_resume_dam_break_np2 mpi_resume_needs_the_same_ranks PROPERTIES
+      LABELS mpi PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "${mpi_environment}")
     # A failure on one rank ends all of them, with one line naming it.
     add_test(NAME mpi_rank_failure_ends_every_rank
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_failure.sh ${CMAKE_CURRENT_BINARY_DIR}/mpi/rank-failure
               ${MPIEXEC_EXECUTABLE} --quiet --oversubscribe -np 2 $<TARGET_FILE:dam-break> --dx 0.004 --threads 1
               --no-plots)
-    set_tests_properties(mpi_scene_dam_break_np2 mpi_bad_input_empty_rank mpi_bad_input_checkpoint
-      mpi_rank_failure_ends_every_rank PROPERTIES
+    set_tests_properties(mpi_scene_dam_break_np2 mpi_bad_input_empty_rank mpi_rank_failure_ends_every_rank PROPERTIES
       LABELS mpi PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "${mpi_environment}")
   endif()
 endif()

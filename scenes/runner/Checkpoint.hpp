@@ -34,6 +34,13 @@ namespace sph::scenes {
 
 inline constexpr std::uint32_t kCheckpointVersion = 1;
 inline constexpr const char* kCheckpointFileName = "checkpoint.bin";
+/// On several MPI ranks: rank 0's list of the ranks' files (checkpointFile()).
+inline constexpr const char* kCheckpointManifestName = "checkpoint.json";
+/// The file rank `rank` of `ranks` writes: checkpoint.bin on one process,
+/// checkpoint_<rank>.bin on several.
+inline std::string checkpointFile(int rank, int ranks) {
+  return ranks == 1 ? std::string(kCheckpointFileName) : "checkpoint_" + std::to_string(rank) + ".bin";
+}
 
 /// A checkpoint that cannot be used; what() is a one-line reason.
 class CheckpointError : public std::runtime_error {

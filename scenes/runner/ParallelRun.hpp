@@ -38,6 +38,9 @@ class ParallelRun {
   /// The decomposition over the ranks, moving its borders above
   /// `rebalanceAbove` (SlabSettings); nullptr for one rank.
   std::shared_ptr<Decomposition> decomposition(double rebalanceAbove) const;
+  /// The first rank's non-empty `problem` (in rank order), on every rank;
+  /// empty when no rank has one. Its own `problem` on one rank.
+  std::string agree(const std::string& problem) const;
   /// Prints "<scene>: error: rank R: <message>" (the real stderr, on any
   /// rank) and ends every rank's process with `code`.
   [[noreturn]] void fail(const std::string& scene, const std::string& message, int code) const;

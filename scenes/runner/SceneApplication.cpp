@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <new>
 #include <optional>
@@ -72,10 +73,32 @@ int parseSettings(Scene& scene, RunSettings& run, int argc, char** argv) {
   return -1;
 }
 
-/// --resume's checkpoint payload, checked against the scene and its flags.
+/// The ranks a checkpoint folder was written on: its manifest's count
+/// (several ranks), 1 without one.
+int checkpointRanks(const std::filesystem::path& folder) {
+  const std::filesystem::path manifest = folder / kCheckpointManifestName;
+  if (!std::filesystem::is_regular_file(manifest)) return 1;
+  try {
+    std::ifstream in(manifest);
+    return nlohmann::json::parse(in).at("ranks").get<int>();
+  } catch (const std::exception&) {
+    throw CheckpointError("--resume: '" + manifest.string() + "' is corrupt");
+  }
+}
+
+/// --resume's checkpoint payload for this rank, checked against the scene,
+/// its flags and the rank count.
 std::shared_ptr<const std::string> readResume(const std::string& scene, const RunSettings& run,
-                                              const std::string& record) {
-  const std::filesystem::path file = std::filesystem::path(run.resumeFolder) / kCheckpointFileName;
+                                              const std::string& record, const ParallelRun& parallel) {
+  const std::filesystem::path folder(run.resumeFolder);
+  const bool single = std::filesystem::is_regular_file(folder / kCheckpointFileName);
+  const int written = single ? 1 : checkpointRanks(folder);
+  if (written != parallel.ranks())
+    throw CheckpointError("--resume: the checkpoint was written on " + std::to_string(written) + " rank" +
+                          (written == 1 ? "" : "s") + ": resume it on " + std::to_string(written) +
+                          (written == 1 ? " (without mpirun)" : " (mpirun -np " + std::to_string(written) + ")") +
+                          ", not on " + std::to_string(parallel.ranks()));
+  const std::filesystem::path file = folder / checkpointFile(parallel.rank(), parallel.ranks());
   if (!std::filesystem::is_regular_file(file))
     throw CheckpointError("--resume: no checkpoint '" + file.string() + "' (write one with --checkpoint-every)");
   try {
@@ -117,9 +140,11 @@ void writeRunJson(const SceneRunner& runner, const std::string& name, Scene& sce
   j["settings"] = settingsJson(run, scene);
   j["validation"] = validation.json;
   if (report.interruptedBy != 0)
-    j["interrupted"] = {{"signal", signalName(report.interruptedBy)},
-                        {"checkpoint", (runner.folder() / kCheckpointFileName).string()},
-                        {"resume_with", "--resume " + runner.folder().string()}};
+    j["interrupted"] = {
+        {"signal", signalName(report.interruptedBy)},
+        {"checkpoint",
+         (runner.folder() / (parallel.value("ranks", 1) > 1 ? kCheckpointManifestName : kCheckpointFileName)).string()},
+        {"resume_with", "--resume " + runner.folder().string()}};
   output::writeFileAtomically(runner.folder() / "run.json", j.dump(2) + "\n");
 }
 
@@ -140,9 +165,6 @@ int reportInterrupted(const std::string& name, const SceneRunner& runner, const 
 /// What several ranks cannot do yet, as a bad-input line; empty if none.
 std::string parallelProblem(const RunSettings& run, const ParallelRun& parallel) {
   if (parallel.ranks() == 1) return {};
-  if (run.checkpointEvery > 0 || !run.resumeFolder.empty())
-    return "--checkpoint-every and --resume run on one rank only for now (started on " +
-           std::to_string(parallel.ranks()) + " ranks)";
   if (run.stateDigest) return "--state-digest digests one process's state: run it on one rank";
   return {};
 }
@@ -186,8 +208,15 @@ int runSceneOn(const ParallelRun& parallel, Scene& scene, int argc, char** argv)
   std::shared_ptr<const std::string> payload;
   std::optional<SceneInstance> instance;
   std::optional<SceneRunner> runner;
+  // The checkpoint: each rank reads its own, and all hear if one could not.
+  std::string resumeProblem;
   try {
-    if (!run.resumeFolder.empty()) payload = readResume(name, run, record);
+    if (!run.resumeFolder.empty()) payload = readResume(name, run, record, parallel);
+  } catch (const CheckpointError& e) {
+    resumeProblem = e.what();
+  }
+  if (const std::string problem = parallel.agree(resumeProblem); !problem.empty()) return reportBadInput(name, problem);
+  try {
     instance.emplace(scene, run, parallel.decomposition(run.rebalanceAbove));
     runner.emplace(name, *instance, scene.probes(*instance), run);
   } catch (const CheckpointError& e) {

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -118,8 +120,10 @@ SceneReport SceneRunner::run(const std::string* resumePayload, const std::string
       writeCheckpoint(parameterRecord);
       while (m_schedule.nextCheckpoint <= sim.time()) m_schedule.nextCheckpoint += every;
     }
-    if (stopSignal() != 0 && !last) {
-      m_report.interruptedBy = stopSignal();
+    // On several ranks every rank stops at the same step: the first signal any got.
+    const int signal = m_parallel ? static_cast<int>(m_parallel->max(double(stopSignal()))) : stopSignal();
+    if (signal != 0 && !last) {
+      m_report.interruptedBy = signal;
       if (writes()) writeCheckpoint(parameterRecord);
       break;
     }
@@ -202,7 +206,10 @@ void SceneRunner::writeFrame() {
   } else {
     output::writeFluidVtp(m_folder / name, m_simulation);
   }
-  if (m_root) m_series.add(m_simulation.time(), name);
+  if (m_root)
+    m_series.add(m_simulation.time(), name);
+  else
+    m_series.record(m_simulation.time(), name);
   {
     const Simulation::WholeFluid whole(m_simulation);  // the ranges of every rank's particles
     m_colourRanges.add(m_simulation);
@@ -264,18 +271,52 @@ void SceneRunner::writeCheckpoint(const std::string& parameterRecord) {
   CheckpointWriter out;
   saveRunner(out);
   putSimulationState(out, m_simulation.saveState());
+  if (m_parallel) out.putVector(m_simulation.decompositionLayout());
   m_instance.saveBodies(out);
   if (m_bodies) m_bodies->save(out);
-  scenes::writeCheckpoint(m_folder / kCheckpointFileName, m_name, parameterRecord, out.bytes());
+  if (!m_parallel) {
+    scenes::writeCheckpoint(m_folder / kCheckpointFileName, m_name, parameterRecord, out.bytes());
+    addSince(m_report.outputSeconds, begin);
+    return;
+  }
+  // One file per rank; rank 0 lists them once every rank has written its own.
+  const int ranks = m_parallel->ranks();
+  std::optional<GuardViolation> problem;
+  try {
+    scenes::writeCheckpoint(m_folder / checkpointFile(m_parallel->rank(), ranks), m_name, parameterRecord, out.bytes());
+  } catch (const std::exception& e) {
+    problem = GuardViolation{"checkpoint", e.what()};
+  }
+  if (const auto failed = m_parallel->agree(problem)) throw std::runtime_error(failed->message);
+  if (m_root) {
+    nlohmann::json manifest{{"ranks", ranks}, {"step", m_simulation.stepCount()}, {"time", m_simulation.time()}};
+    for (int r = 0; r < ranks; ++r) manifest["files"].push_back(checkpointFile(r, ranks));
+    output::writeFileAtomically(m_folder / kCheckpointManifestName, manifest.dump(2) + "\n");
+  }
   addSince(m_report.outputSeconds, begin);
 }
 
 void SceneRunner::resume(const std::string& payload) {
   const std::filesystem::path from(m_run.resumeFolder);
   CheckpointReader in(payload);
+  // On several ranks each reads its own checkpoint: if one cannot, all stop.
+  std::optional<GuardViolation> problem;
+  try {
+    resumeFrom(in, from);
+  } catch (const CheckpointError& e) {
+    problem = GuardViolation{"resume", e.what()};
+  }
+  if (m_parallel) problem = m_parallel->agree(problem);
+  if (problem) throw CheckpointError(problem->message);
+  m_report.resumedStep = m_simulation.stepCount();
+  m_report.resumedTime = m_simulation.time();
+}
+
+void SceneRunner::resumeFrom(CheckpointReader& in, const std::filesystem::path& from) {
   try {
     loadRunner(in, from);
     m_simulation.restoreState(getSimulationState(in));
+    if (m_parallel) m_simulation.restoreDecompositionLayout(in.getVector<double>());
     m_instance.loadBodies(in);
     if (m_bodies) m_bodies->restore(in, from);
   } catch (const std::invalid_argument& e) {
@@ -286,8 +327,6 @@ void SceneRunner::resume(const std::string& payload) {
     throw CheckpointError(std::string("--resume: ") + e.what());
   }
   if (!in.atEnd()) throw CheckpointError("--resume: the checkpoint has trailing bytes this scene does not read");
-  m_report.resumedStep = m_simulation.stepCount();
-  m_report.resumedTime = m_simulation.time();
 }
 
 void SceneRunner::saveRunner(CheckpointWriter& out) const {
@@ -334,11 +373,19 @@ void SceneRunner::loadRunner(CheckpointReader& in, const std::filesystem::path& 
   r.maxDensityIterations = in.get<std::int32_t>();
   r.maxDivergenceIterations = in.get<std::int32_t>();
   // Frames written before the checkpoint, when the output goes elsewhere.
+  // (rank 0 copies them all, each .pvtp with its ranks' pieces).
   std::error_code same;
-  if (!std::filesystem::equivalent(from, m_folder, same))
-    for (const auto& [t, name] : frames)
-      if (std::filesystem::exists(from / name))
-        std::filesystem::copy_file(from / name, m_folder / name, std::filesystem::copy_options::overwrite_existing);
+  auto copy = [&](const std::string& name) {
+    if (std::filesystem::exists(from / name))
+      std::filesystem::copy_file(from / name, m_folder / name, std::filesystem::copy_options::overwrite_existing);
+  };
+  if (m_root && !std::filesystem::equivalent(from, m_folder, same))
+    for (const auto& [t, name] : frames) {
+      copy(name);
+      if (m_parallel && name.size() > 5 && name.ends_with(".pvtp"))
+        for (int r = 0; r < m_parallel->ranks(); ++r)
+          copy(name.substr(0, name.size() - 5) + "_" + std::to_string(r) + ".vtp");
+    }
   m_series.restore(std::move(frames));
   m_probeTable.restore(r.probeRows);
 }

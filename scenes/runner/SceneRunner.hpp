@@ -98,6 +98,7 @@ class SceneRunner {
   void saveRunner(CheckpointWriter& out) const;
   void loadRunner(CheckpointReader& in, const std::filesystem::path& from);
   void resume(const std::string& payload);
+  void resumeFrom(CheckpointReader& in, const std::filesystem::path& from);
   void finish();
 
   std::string m_name;

@@ -2,7 +2,7 @@
 // frame. Exit 0 when they agree, 1 when they differ, 2 on unreadable input.
 //
 //   fluid.pvd, bodies.pvd   the same frame files at the same times (text)
-//   each frame (.vtp)       the same particle count; positions matched by id
+//   each frame (.vtp, .pvtp) the same particle count; positions matched by id
 //                           (fluid) or by index (bodies): max |x_A - x_B|;
 //                           every point-data array: max |a_A - a_B|
 //   probes.csv, bodies.csv  the same header and row count; max |difference|
@@ -15,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -71,10 +72,13 @@ struct Frame {
 
 Frame readFrame(const fs::path& path) {
   if (!fs::exists(path)) throw std::runtime_error("missing frame " + path.string());
-  vtkNew<vtkXMLPolyDataReader> reader;
+  // .pvtp: a frame written in pieces by MPI ranks, read as one.
+  vtkNew<vtkXMLPolyDataReader> serial;
+  vtkNew<vtkXMLPPolyDataReader> pieces;
+  vtkXMLReader* reader = path.extension() == ".pvtp" ? static_cast<vtkXMLReader*>(pieces.Get()) : serial.Get();
   reader->SetFileName(path.string().c_str());
   reader->Update();
-  vtkPolyData* data = reader->GetOutput();
+  vtkPolyData* data = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   Frame frame;
   for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i) {
     double x[3];

@@ -25,7 +25,7 @@ case "$mode" in
     run a "$@" --out "$work/a"
     # shellcheck disable=SC2086
     run b-stopped "$@" $extra --out "$work/b"
-    [[ -f "$work/b/checkpoint.bin" ]] || { echo "FAIL: the stopped run wrote no checkpoint"; exit 1; }
+    [[ -f "$work/b/checkpoint.bin" || -f "$work/b/checkpoint.json" ]] || { echo "FAIL: the stopped run wrote no checkpoint"; exit 1; }
     stopped=$(grep -o '"steps": [0-9]*' "$work/b/run.json" | grep -o '[0-9]*$')
     run b-resumed "$@" --resume "$work/b"
     resumed=$(grep -A3 '"resumed_from"' "$work/b/run.json" | grep -o '"step": [0-9]*' | grep -o '[0-9]*$')

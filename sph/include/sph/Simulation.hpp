@@ -102,6 +102,14 @@ class Simulation {
     std::size_t m_own = 0;
     bool m_gathered = false;
   };
+  /// Split among processes: the split, for a checkpoint, and back (an empty
+  /// layout on one process).
+  std::vector<double> decompositionLayout() const {
+    return m_decomposition ? m_decomposition->layout() : std::vector<double>{};
+  }
+  void restoreDecompositionLayout(std::span<const double> layout) {
+    if (m_decomposition) m_decomposition->restoreLayout(layout);
+  }
   /// Inside a WholeFluid: this process holds every particle.
   bool holdsWholeFluid() const { return m_whole; }
   /// The fluid particles of every process (fluidCount() on one process, or

@@ -333,6 +333,22 @@ std::optional<GuardViolation> SlabDecomposition::agree(std::optional<GuardViolat
   return violation;
 }
 
+std::vector<double> SlabDecomposition::layout() const {
+  std::vector<double> out{double(m_axis)};
+  out.insert(out.end(), m_cuts.begin(), m_cuts.end());
+  return out;
+}
+
+void SlabDecomposition::restoreLayout(std::span<const double> layout) {
+  if (layout.size() != std::size_t(m_ranks) || !(layout[0] == 0 || layout[0] == 1 || layout[0] == 2))
+    throw std::invalid_argument("the saved split has " + std::to_string(layout.empty() ? 0 : layout.size()) +
+                                " slabs, this run " + std::to_string(m_ranks));
+  m_axis = static_cast<int>(layout[0]);
+  m_stats.axis = m_axis;
+  m_cuts.assign(layout.begin() + 1, layout.end());
+  m_stats.cuts.assign(m_cuts.begin(), m_cuts.end());
+}
+
 DecompositionStats SlabDecomposition::stats() const {
   DecompositionStats stats = m_stats;
   stats.gatherSeconds = m_gatherSeconds;

@@ -18,6 +18,9 @@ class PvdSeries {
   /// Records a frame file (a name in the series' folder) at time [s] and
   /// rewrites the .pvd.
   void add(double time, const std::string& fileName);
+  /// Records a frame without writing the .pvd (the MPI ranks that do not
+  /// write it keep the same series as the one that does).
+  void record(double time, const std::string& fileName) { m_frames.emplace_back(time, fileName); }
 
   const std::filesystem::path& path() const { return m_path; }
   std::size_t size() const { return m_frames.size(); }

@@ -86,6 +86,11 @@ class Decomposition {
   virtual std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const = 0;
 
   virtual DecompositionStats stats() const = 0;
+  /// Checkpoints: the borders as they are, and back (the same rank count),
+  /// so that a resumed run goes on with the same split, bit for bit.
+  virtual std::vector<double> layout() const = 0;
+  /// Throws std::invalid_argument if `layout` is not one of this rank count.
+  virtual void restoreLayout(std::span<const double> layout) = 0;
 };
 
 }  // namespace sph

@@ -56,6 +56,9 @@ class SlabDecomposition final : public Decomposition {
   std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const override;
 
   DecompositionStats stats() const override;
+  /// The axis, then the borders.
+  std::vector<double> layout() const override;
+  void restoreLayout(std::span<const double> layout) override;
 
   /// The rank whose slab holds `coordinate` along the axis.
   int ownerOf(Real coordinate) const;
