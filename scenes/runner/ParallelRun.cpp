@@ -3,11 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <vector>
 
 #ifdef SPH_WITH_MPI
 #include "sph/parallel/SlabDecomposition.hpp"
@@ -81,18 +79,9 @@ std::shared_ptr<Decomposition> ParallelRun::decomposition(double rebalanceAbove)
 std::string ParallelRun::agree(const std::string& problem) const {
 #ifdef SPH_WITH_MPI
   if (m_ranks > 1) {
-    int mine = problem.empty() ? 0 : 1;
-    std::vector<int> flags(static_cast<std::size_t>(m_ranks));
-    MPI_Allgather(&mine, 1, MPI_INT, flags.data(), 1, MPI_INT, MPI_COMM_WORLD);
-    const auto first = std::find(flags.begin(), flags.end(), 1);
-    if (first == flags.end()) return {};
-    const int root = static_cast<int>(first - flags.begin());
-    std::string text = root == m_rank ? problem : std::string();
-    int length = static_cast<int>(text.size());
-    MPI_Bcast(&length, 1, MPI_INT, root, MPI_COMM_WORLD);
-    text.resize(static_cast<std::size_t>(length));
-    MPI_Bcast(text.data(), length, MPI_CHAR, root, MPI_COMM_WORLD);
-    return text;
+    const auto found =
+        firstOnAnyRank(MPI_COMM_WORLD, problem.empty() ? std::nullopt : std::optional<std::string>(problem));
+    return found ? found->text : std::string();
   }
 #endif
   return problem;

@@ -53,20 +53,23 @@ SceneRunner::SceneRunner(std::string sceneName, SceneInstance& instance, ProbeSe
       m_interactive(::isatty(STDERR_FILENO) != 0),
       m_parallel(m_simulation.decomposition()),
       m_root(!m_parallel || m_parallel->rank() == 0) {
-  // Rank 0 prepares the folder; every rank then hears whether it could.
-  std::optional<GuardViolation> problem;
+  // Rank 0 prepares the folder; every rank then hears whether it could
+  // (the text's first letter: which exception it was).
+  std::optional<std::string> problem;
   try {
     if (m_root) prepareOutputFolder(m_name, m_folder, run);
   } catch (const std::invalid_argument& e) {
-    problem = GuardViolation{"invalid_argument", e.what()};
+    problem = std::string("i") + e.what();
   } catch (const std::exception& e) {
-    problem = GuardViolation{"runtime_error", e.what()};
+    problem = std::string("r") + e.what();
   }
-  if (m_parallel) problem = m_parallel->agree(problem);
+  if (m_parallel) {
+    const auto found = m_parallel->first(problem);
+    problem = found ? std::optional<std::string>(found->text) : std::nullopt;
+  }
   if (problem) {
-    const std::string message = problem->message.substr(0, problem->message.rfind(" (rank "));
-    if (problem->check == "invalid_argument") throw std::invalid_argument(m_parallel ? message : problem->message);
-    throw std::runtime_error(m_parallel ? message : problem->message);
+    if (problem->front() == 'i') throw std::invalid_argument(problem->substr(1));
+    throw std::runtime_error(problem->substr(1));
   }
   if (writes()) output::ensureWritableFolder(m_folder);
   if (instance.hasBodyOutput())
@@ -281,13 +284,14 @@ void SceneRunner::writeCheckpoint(const std::string& parameterRecord) {
   }
   // One file per rank; rank 0 lists them once every rank has written its own.
   const int ranks = m_parallel->ranks();
-  std::optional<GuardViolation> problem;
+  std::optional<std::string> problem;
   try {
     scenes::writeCheckpoint(m_folder / checkpointFile(m_parallel->rank(), ranks), m_name, parameterRecord, out.bytes());
   } catch (const std::exception& e) {
-    problem = GuardViolation{"checkpoint", e.what()};
+    problem = e.what();
   }
-  if (const auto failed = m_parallel->agree(problem)) throw std::runtime_error(failed->message);
+  if (const auto failed = m_parallel->first(problem))
+    throw std::runtime_error("rank " + std::to_string(failed->rank) + ": " + failed->text);
   if (m_root) {
     nlohmann::json manifest{{"ranks", ranks}, {"step", m_simulation.stepCount()}, {"time", m_simulation.time()}};
     for (int r = 0; r < ranks; ++r) manifest["files"].push_back(checkpointFile(r, ranks));
@@ -300,14 +304,17 @@ void SceneRunner::resume(const std::string& payload) {
   const std::filesystem::path from(m_run.resumeFolder);
   CheckpointReader in(payload);
   // On several ranks each reads its own checkpoint: if one cannot, all stop.
-  std::optional<GuardViolation> problem;
+  std::optional<std::string> problem;
   try {
     resumeFrom(in, from);
   } catch (const CheckpointError& e) {
-    problem = GuardViolation{"resume", e.what()};
+    problem = e.what();
   }
-  if (m_parallel) problem = m_parallel->agree(problem);
-  if (problem) throw CheckpointError(problem->message);
+  if (m_parallel) {
+    const auto found = m_parallel->first(problem);
+    problem = found ? std::optional<std::string>(found->text) : std::nullopt;
+  }
+  if (problem) throw CheckpointError(*problem);
   m_report.resumedStep = m_simulation.stepCount();
   m_report.resumedTime = m_simulation.time();
 }

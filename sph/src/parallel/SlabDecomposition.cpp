@@ -315,22 +315,26 @@ void SlabDecomposition::sum(std::span<Vec3> values) const {
   }
 }
 
-std::optional<GuardViolation> SlabDecomposition::agree(std::optional<GuardViolation> local) const {
+std::optional<Decomposition::RankText> firstOnAnyRank(MPI_Comm comm, const std::optional<std::string>& local) {
+  int ranks = 1, rank = 0;
+  MPI_Comm_size(comm, &ranks);
+  MPI_Comm_rank(comm, &rank);
   int mine = local ? 1 : 0;
-  std::vector<int> flags(static_cast<std::size_t>(m_ranks));
-  MPI_Allgather(&mine, 1, MPI_INT, flags.data(), 1, MPI_INT, m_comm);
-  const auto first = std::find(flags.begin(), flags.end(), 1);
-  if (first == flags.end()) return std::nullopt;
-  const int root = static_cast<int>(first - flags.begin());
-  GuardViolation violation = root == m_rank ? *local : GuardViolation{};
-  for (std::string* text : {&violation.check, &violation.message}) {
-    int length = checkedInt(text->size());
-    MPI_Bcast(&length, 1, MPI_INT, root, m_comm);
-    text->resize(std::size_t(length));
-    MPI_Bcast(text->data(), length, MPI_CHAR, root, m_comm);
-  }
-  if (m_ranks > 1) violation.message += " (rank " + std::to_string(root) + ")";
-  return violation;
+  std::vector<int> flags(static_cast<std::size_t>(ranks));
+  MPI_Allgather(&mine, 1, MPI_INT, flags.data(), 1, MPI_INT, comm);
+  const auto found = std::find(flags.begin(), flags.end(), 1);
+  if (found == flags.end()) return std::nullopt;
+  Decomposition::RankText out{static_cast<int>(found - flags.begin()),
+                              rank == int(found - flags.begin()) ? *local : ""};
+  int length = checkedInt(out.text.size());
+  MPI_Bcast(&length, 1, MPI_INT, out.rank, comm);
+  out.text.resize(std::size_t(length));
+  MPI_Bcast(out.text.data(), length, MPI_CHAR, out.rank, comm);
+  return out;
+}
+
+std::optional<Decomposition::RankText> SlabDecomposition::first(std::optional<std::string> local) const {
+  return firstOnAnyRank(m_comm, local);
 }
 
 std::vector<double> SlabDecomposition::layout() const {

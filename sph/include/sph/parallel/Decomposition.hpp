@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -82,8 +83,24 @@ class Decomposition {
   virtual std::vector<double> allValues(double local) const = 0;
   /// Element by element, the ranks' vectors (the same length) summed in rank order.
   virtual void sum(std::span<Vec3> values) const = 0;
-  /// The violation of the lowest rank that has one, on every rank.
-  virtual std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const = 0;
+  /// The lowest rank that has a `local` text, with that text, on every
+  /// rank; nullopt when no rank has one (a problem met by some ranks only:
+  /// all must stop together).
+  struct RankText {
+    int rank = 0;
+    std::string text;
+  };
+  virtual std::optional<RankText> first(std::optional<std::string> local) const = 0;
+  /// The violation of the lowest rank that has one, on every rank, its
+  /// message naming that rank.
+  std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const {
+    // check, then message, as one text: neither holds a newline.
+    auto found = first(local ? std::optional<std::string>(local->check + '\n' + local->message) : std::nullopt);
+    if (!found) return std::nullopt;
+    const std::size_t split = found->text.find('\n');
+    return GuardViolation{found->text.substr(0, split),
+                          found->text.substr(split + 1) + " (rank " + std::to_string(found->rank) + ")"};
+  }
 
   virtual DecompositionStats stats() const = 0;
   /// Checkpoints: the borders as they are, and back (the same rank count),

@@ -34,6 +34,10 @@ struct SlabSettings {
   double rebalanceImbalance = 1.1;
 };
 
+/// Decomposition::first() over `comm`: for code that has a communicator but
+/// no decomposition yet (the scene runner, before the scene is built).
+std::optional<Decomposition::RankText> firstOnAnyRank(MPI_Comm comm, const std::optional<std::string>& local);
+
 class SlabDecomposition final : public Decomposition {
  public:
   /// Throws std::invalid_argument for a rebalance threshold below 1.
@@ -53,7 +57,7 @@ class SlabDecomposition final : public Decomposition {
   double max(double local) const override;
   std::vector<double> allValues(double local) const override;
   void sum(std::span<Vec3> values) const override;
-  std::optional<GuardViolation> agree(std::optional<GuardViolation> local) const override;
+  std::optional<RankText> first(std::optional<std::string> local) const override;
 
   DecompositionStats stats() const override;
   /// The axis, then the borders.
