@@ -382,24 +382,36 @@ if(SPH_WITH_MPI)
   add_executable(mpi_equivalence mpi/MpiEquivalence.cpp)
   target_link_libraries(mpi_equivalence PRIVATE scene_common coupling output)
   sph_trap_fp_exceptions(mpi_equivalence)
-  # name|ranks|steps|scene and flags|position tolerance [m]. The sums of
-  # neighbours run in another order on N ranks (other lists, ghosts last),
-  # so the results differ from one process's in the last bits:
+  # name|ranks|steps|scene and flags|position tolerance [m]|wall force
+  # tolerance (of the largest). The sums of neighbours run in another order
+  # on N ranks (other lists, ghosts last), so the results differ from one
+  # process's in the last bits:
   # - 1 rank goes through the decomposition and must match bit for bit;
   # - wcsph: 16 float ulps of the scene's largest coordinate L (the tank),
   #   16 * 2^-23 * 2^floor(log2 L): 1e-6 m for dam-break (L = 0.57 m),
-  #   2e-6 m for floating-box (L = 1 m);
+  #   2e-6 m for floating-box (L = 1 m) and dam-break-on-obstacle (L = 3.2 m);
   # - dfsph stops its Jacobi iterations at a tolerance: a round-off change
   #   can end a step one iteration sooner or later, moving particles by about
   #   eta h per step, 1e-4 * 0.004 m * 50 steps = 2e-5 m.
+  # - wall forces are pressure forces, and the EOS turns a density change
+  #   into a pressure change c0^2 / (g H) = 100 times larger relative to the
+  #   hydrostatic pressure: the density round-off of each case (3e-6 in the
+  #   dam break, 1e-5 with the obstacle, 2e-5 around the box, measured) times
+  #   100, times 3 for other rank counts and rebalances; DFSPH's pressure is
+  #   solved, not taken from the EOS, and its iteration count may differ
+  #   (above): 2e-3.
+  # - rebalance: --rebalance-above 1 moves the borders at every step, and
+  #   the walls with them (the wall exchange between ranks).
   # The figures measured are in docs/scaling.md.
   set(mpi_cases
-    "dam-break-wcsph|1|50|dam-break --dx 0.004 --solver wcsph|0"
-    "dam-break-wcsph|2|50|dam-break --dx 0.004 --solver wcsph|1e-6"
-    "dam-break-wcsph|4|50|dam-break --dx 0.004 --solver wcsph|1e-6"
-    "dam-break-dfsph|2|50|dam-break --dx 0.004 --solver dfsph|2e-5"
-    "dam-break-dfsph|4|50|dam-break --dx 0.004 --solver dfsph|2e-5"
-    "floating-box|2|300|floating-box --dx 0.04|2e-6"
+    "dam-break-wcsph|1|50|dam-break --dx 0.004 --solver wcsph|0|0"
+    "dam-break-wcsph|2|50|dam-break --dx 0.004 --solver wcsph|1e-6|1e-3"
+    "dam-break-wcsph|4|50|dam-break --dx 0.004 --solver wcsph|1e-6|1e-3"
+    "dam-break-rebalance|4|50|dam-break --dx 0.004 --solver wcsph --rebalance-above 1|1e-6|1e-3"
+    "dam-break-dfsph|2|50|dam-break --dx 0.004 --solver dfsph|2e-5|2e-3"
+    "dam-break-dfsph|4|50|dam-break --dx 0.004 --solver dfsph|2e-5|2e-3"
+    "floating-box|2|300|floating-box --dx 0.04|2e-6|6e-3"
+    "dam-break-on-obstacle|2|50|dam-break-on-obstacle|2e-6|3e-3"
   )
   foreach(case IN LISTS mpi_cases)
     string(REPLACE "|" ";" fields "${case}")
@@ -408,10 +420,12 @@ if(SPH_WITH_MPI)
     list(GET fields 2 steps)
     list(GET fields 3 command)
     list(GET fields 4 tolerance)
+    list(GET fields 5 wall_tolerance)
     separate_arguments(command)
     add_test(NAME mpi_${name}_np${ranks}
       COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${ranks} $<TARGET_FILE:mpi_equivalence> ${command}
-              --threads 1 --steps ${steps} --position-tolerance ${tolerance})
+              --threads 1 --steps ${steps} --position-tolerance ${tolerance}
+              --wall-force-tolerance ${wall_tolerance})
     set_tests_properties(mpi_${name}_np${ranks} PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600
       ENVIRONMENT "${mpi_environment}")
   endforeach()

@@ -110,6 +110,9 @@ nlohmann::json parallelSummary(const Simulation& simulation) {
   j["rebalances"] = s.rebalances;
   j["ghosts_per_rank"] = perRank(double(s.ghostParticles));
   j["mean_ghosts_per_rank"] = perRank(s.halos > 0 ? double(s.ghostSum) / double(s.halos) : 0.0);
+  j["wall_particles"] = s.wholeWalls;
+  j["wall_particles_per_rank"] = perRank(double(s.heldWalls));
+  j["wall_shares"] = s.wallShares;
   j["whole_fluid_gathers"] = s.gathers;
   j["whole_fluid_gather_seconds_per_rank"] = perRank(s.gatherSeconds);
   j["halo_bytes_sent_per_rank"] = perRank(double(s.haloBytesSent));

@@ -97,20 +97,29 @@ std::optional<GuardViolation> SceneInstance::step() { return m_coupling ? m_coup
 std::vector<BodySnapshot> SceneInstance::bodySnapshots() const {
   std::vector<BodySnapshot> snapshots;
   if (m_world) snapshots = snapshotsOf(*m_world, m_simulation->bodies());
+  // Split among processes, each holds the walls near its fluid, with its
+  // fluid's part of their forces: its part of each obstacle's load, summed
+  // over the processes below.
   const auto forces = m_simulation->boundaryForces();
   const auto objects = m_simulation->boundary().objects();
   const auto positions = m_simulation->boundary().positions();
+  std::vector<Vec3> loads;
   for (const MeasuredObstacle& obstacle : m_obstacles) {
-    BodySnapshot state;
-    state.position = obstacle.centre;
     Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
     for (std::size_t b = 0; b < forces.size(); ++b) {  // in particle order: thread-count independent
       if (objects[b] != obstacle.object) continue;
       force += forces[b].cast<double>();
-      torque += (positions[b] - state.position).cast<double>().cross(forces[b].cast<double>());
+      torque += (positions[b] - obstacle.centre).cast<double>().cross(forces[b].cast<double>());
     }
-    state.force = force.cast<Real>();
-    state.torque = torque.cast<Real>();
+    loads.push_back(force.cast<Real>());
+    loads.push_back(torque.cast<Real>());
+  }
+  m_simulation->reduceSum(loads);
+  for (std::size_t k = 0; k < m_obstacles.size(); ++k) {
+    BodySnapshot state;
+    state.position = m_obstacles[k].centre;
+    state.force = loads[2 * k];
+    state.torque = loads[2 * k + 1];
     snapshots.push_back(state);
   }
   return snapshots;

@@ -88,7 +88,10 @@ bool SceneRunner::finished() const {
 
 SceneReport SceneRunner::run(const std::string* resumePayload, const std::string& parameterRecord) {
   Simulation& sim = m_simulation;
-  if (writes() && m_root && m_run.writeBoundary) output::writeBoundaryVtp(m_folder / "boundary.vtp", sim.boundary());
+  if (writes() && m_run.writeBoundary) {
+    const Simulation::WholeFluid whole(sim);  // every rank's walls
+    if (m_root) output::writeBoundaryVtp(m_folder / "boundary.vtp", sim.boundary());
+  }
   if (resumePayload) resume(*resumePayload);
   const double every = m_run.checkpointEvery;
   m_schedule.nextCheckpoint = every > 0 ? every * (std::floor(sim.time() / every) + 1) : 0;
@@ -273,8 +276,8 @@ void SceneRunner::writeCheckpoint(const std::string& parameterRecord) {
   const auto begin = std::chrono::steady_clock::now();
   CheckpointWriter out;
   saveRunner(out);
+  if (m_parallel) out.putVector(m_simulation.decompositionLayout());  // first: the walls held follow it
   putSimulationState(out, m_simulation.saveState());
-  if (m_parallel) out.putVector(m_simulation.decompositionLayout());
   m_instance.saveBodies(out);
   if (m_bodies) m_bodies->save(out);
   if (!m_parallel) {
@@ -322,8 +325,8 @@ void SceneRunner::resume(const std::string& payload) {
 void SceneRunner::resumeFrom(CheckpointReader& in, const std::filesystem::path& from) {
   try {
     loadRunner(in, from);
-    m_simulation.restoreState(getSimulationState(in));
     if (m_parallel) m_simulation.restoreDecompositionLayout(in.getVector<double>());
+    m_simulation.restoreState(getSimulationState(in));
     m_instance.loadBodies(in);
     if (m_bodies) m_bodies->restore(in, from);
   } catch (const std::invalid_argument& e) {

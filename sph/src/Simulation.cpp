@@ -74,6 +74,16 @@ std::optional<GuardViolation> runSolverSolve(StepContext& ctx) {
   return std::nullopt;
 }
 
+/// Split among processes: the walls follow the split (Decomposition::shareWalls);
+/// forces recorded on the walls held before no longer fit them.
+void shareWalls(Decomposition& decomposition, AnyBoundaryModel& boundary) {
+  std::visit(
+      [&](auto& model) {
+        if (decomposition.shareWalls(model.walls())) model.restoreWallForces({}, 0);
+      },
+      boundary);
+}
+
 }  // namespace
 
 Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> fluidPositions, StaticBoundary walls,
@@ -107,6 +117,7 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
     for (const Vec3& x : fluidPositions) extend(x);
     for (const Vec3& x : boundary().positions()) extend(x);
     m_decomposition->distribute(m_fluid, region, m_parameters.supportRadius());
+    shareWalls(*m_decomposition, m_boundary);
   }
   m_pipeline = buildPipeline();
   m_startEnergy = mechanicalEnergy();
@@ -216,6 +227,7 @@ std::optional<GuardViolation> Simulation::runStage(std::string_view name) {
 }
 
 const StaticBoundary& Simulation::boundary() const {
+  if (m_wholeWalls) return *m_wholeWalls;
   return std::visit([](const auto& model) -> const StaticBoundary& { return model.walls(); }, m_boundary);
 }
 DynamicBoundary& Simulation::bodies() {
@@ -228,6 +240,7 @@ void Simulation::setRecordBoundaryForces(bool on) {
   std::visit([on](auto& model) { model.setRecordWallForces(on); }, m_boundary);
 }
 std::span<const Vec3> Simulation::boundaryForces() const {
+  if (m_wholeWalls) return m_wholeWallForces;
   return std::visit([](const auto& model) { return model.wallForces(); }, m_boundary);
 }
 std::uint64_t Simulation::boundaryForcesStep() const {
@@ -254,13 +267,25 @@ Simulation::WholeFluid::WholeFluid(Simulation& simulation) : m_simulation(simula
   if (!simulation.m_decomposition || simulation.m_whole) return;
   m_own = simulation.m_fluid.size();
   simulation.m_decomposition->gatherAll(simulation.m_fluid);
+  const StaticBoundary& held =
+      std::visit([](const auto& model) -> const StaticBoundary& { return model.walls(); }, simulation.m_boundary);
+  simulation.m_wholeWalls.emplace(
+      simulation.m_decomposition->gatherWalls(held, simulation.boundaryForces(), simulation.m_wholeWallForces));
   simulation.m_whole = m_gathered = true;
 }
 
 Simulation::WholeFluid::~WholeFluid() {
   if (!m_gathered) return;
   m_simulation.m_fluid.store().resize(m_own);
+  m_simulation.m_wholeWalls.reset();
+  m_simulation.m_wholeWallForces = {};
   m_simulation.m_whole = false;
+}
+
+void Simulation::restoreDecompositionLayout(std::span<const double> layout) {
+  if (!m_decomposition) return;
+  m_decomposition->restoreLayout(layout);
+  shareWalls(*m_decomposition, m_boundary);
 }
 
 std::optional<GuardViolation> Simulation::agree(std::optional<GuardViolation> local) const {
@@ -273,7 +298,10 @@ std::optional<GuardViolation> Simulation::neighboursStage(StepContext& ctx) {
   const Simulation& sim = ctx.simulation;
   const Real radius = ctx.parameters.supportRadius();
   const int interval = ctx.parameters.reorderInterval;
-  if (ctx.decomposition) ctx.decomposition->migrate(ctx.fluid);
+  if (ctx.decomposition) {
+    ctx.decomposition->migrate(ctx.fluid);
+    shareWalls(*ctx.decomposition, ctx.boundary);  // when the borders moved
+  }
   if (interval > 0 && ctx.step % static_cast<std::uint64_t>(interval) == 0)
     ctx.fluid.store().applyPermutation(zOrderPermutation(sim.positions(), gridCellSizeFor(radius)));
   if (ctx.decomposition) ctx.decomposition->buildHalo(ctx.fluid);
@@ -388,11 +416,6 @@ std::optional<GuardViolation> Simulation::guardStage(StepContext& ctx) {
   if (ctx.decomposition) {
     ctx.fluid.dropGhosts();
     ctx.neighbors.attachHalo(nullptr, nullptr);
-    if (sim.boundaryForcesStep() == sim.m_steps && !sim.boundaryForces().empty()) {  // recorded this step
-      std::vector<Vec3> forces(sim.boundaryForces().begin(), sim.boundaryForces().end());
-      ctx.decomposition->sum(forces);
-      std::visit([&](auto& model) { model.restoreWallForces(std::move(forces), sim.m_steps); }, sim.m_boundary);
-    }
   }
   const GuardSettings& guard = sim.m_guard;
   if (std::isfinite(guard.spillHeight)) sim.removeSpilled();

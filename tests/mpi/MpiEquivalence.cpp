@@ -7,7 +7,12 @@
 //   max |v_N - v_1| and |rho_N - rho_1| / rho0 (reported);
 //   the bodies' positions against the serial run within the same tolerance,
 //   and bit for bit the same on every rank (replicated Bullet worlds);
-//   a second run on the same N ranks: the same bytes, every particle.
+//   a second run on the same N ranks: the same bytes, every particle;
+//   the static walls: each rank holds exactly the wall particles within the
+//   halo reach of its slab, fewer than the whole boundary on 2 ranks or
+//   more; their forces at the last step, put back together over the ranks,
+//   against the serial run's within --wall-force-tolerance (relative to the
+//   largest serial wall force).
 //
 // Exit 0 when all hold, 1 when one fails (one line each), 2 on bad input.
 
@@ -41,6 +46,7 @@ struct Options {
   std::string scene;
   int steps = 50;
   double positionTolerance = 0;
+  double wallForceTolerance = 0;
   RunSettings run;
 };
 
@@ -90,24 +96,54 @@ std::vector<float> bodyStates(SceneInstance& instance) {
 struct Run {
   std::vector<Particle> particles;  // rank 0 only
   std::vector<float> bodies;
+  std::vector<Vec3> wallForces;  // the whole boundary's, by id
+  std::size_t heldWalls = 0, wholeWalls = 0;
+  std::uint64_t wallShares = 0, rebalances = 0;
+  std::string wallProblem;  // this rank's held walls are not those within reach
   double time = 0;
   bool failed = false;
 };
 
-Run runScene(const Options& options, std::shared_ptr<Decomposition> decomposition) {
+/// This rank's held wall ids against the whole boundary's particles within
+/// the halo reach of its slab (call inside a WholeFluid, `held` from outside).
+std::string checkHeldWalls(const Simulation& sim, const SlabDecomposition& slabs,
+                           const std::vector<std::uint32_t>& held) {
+  const StaticBoundary& whole = sim.boundary();
+  const int axis = static_cast<int>(slabs.layout()[0]);
+  std::vector<std::uint32_t> expected;
+  for (std::size_t b = 0; b < whole.size(); ++b)
+    if (slabs.withinReach(slabs.rank(), whole.positions()[b][axis])) expected.push_back(whole.ids()[b]);
+  if (expected == held) return "";
+  return "rank " + std::to_string(slabs.rank()) + " holds " + std::to_string(held.size()) +
+         " wall particles, not the " + std::to_string(expected.size()) + " within reach of its slab";
+}
+
+Run runScene(const Options& options, std::shared_ptr<SlabDecomposition> decomposition) {
   auto scene = makeScene(options.scene);
   SceneInstance instance(*scene, options.run, decomposition);
+  Simulation& sim = instance.simulation();
   Run result;
-  for (int k = 0; k < options.steps; ++k)
+  for (int k = 0; k < options.steps; ++k) {
+    sim.setRecordBoundaryForces(k + 1 == options.steps);
     if (auto violation = instance.step()) {
       std::printf("mpi_equivalence: the run failed at step %d: %s\n", k, violation->message.c_str());
       result.failed = true;
       break;
     }
-  result.time = instance.simulation().time();
+  }
+  result.time = sim.time();
   result.bodies = bodyStates(instance);
-  result.particles = decomposition ? gatherParticles(instance.simulation(), MPI_COMM_WORLD)
-                                   : gatherParticles(instance.simulation(), MPI_COMM_SELF);
+  result.particles = decomposition ? gatherParticles(sim, MPI_COMM_WORLD) : gatherParticles(sim, MPI_COMM_SELF);
+  result.heldWalls = sim.boundary().size();
+  const std::vector<std::uint32_t> held(sim.boundary().ids().begin(), sim.boundary().ids().end());
+  const Simulation::WholeFluid whole(sim);
+  result.wholeWalls = sim.boundary().size();
+  result.wallForces.assign(sim.boundaryForces().begin(), sim.boundaryForces().end());
+  if (decomposition) {
+    result.wallProblem = checkHeldWalls(sim, *decomposition, held);
+    result.wallShares = decomposition->stats().wallShares;
+    result.rebalances = decomposition->stats().rebalances;
+  }
   return result;
 }
 
@@ -130,6 +166,9 @@ int parse(Options& options, int argc, char** argv) {
   scene->declare(binder);
   app.add_option("--steps", options.steps, "steps to compare")->check(CLI::Range(1, 100000));
   app.add_option("--position-tolerance", options.positionTolerance, "max |x_N - x_1| [m]")->required();
+  app.add_option("--wall-force-tolerance", options.wallForceTolerance,
+                 "max |F_N - F_1| over the wall particles, over the largest |F_1|")
+      ->required();
   if (const int code = parseCommandLine(app, argc - 1, argv + 1); code >= 0) return code;
   binder.finish();
   options.run.noOutput = true;
@@ -157,9 +196,21 @@ int main(int argc, char** argv) {
   Run serial;
   if (rank == 0) serial = runScene(options, nullptr);
   MPI_Barrier(MPI_COMM_WORLD);
-  auto decomposition = [] { return std::make_shared<SlabDecomposition>(MPI_COMM_WORLD); };
+  auto decomposition = [&] {
+    return std::make_shared<SlabDecomposition>(MPI_COMM_WORLD, SlabSettings{options.run.rebalanceAbove});
+  };
   const Run parallel = runScene(options, decomposition());
   const Run again = runScene(options, decomposition());
+
+  // The walls each rank holds.
+  const double held = double(parallel.heldWalls);
+  std::vector<double> heldPerRank(static_cast<std::size_t>(ranks));
+  MPI_Gather(&held, 1, MPI_DOUBLE, heldPerRank.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  const int wallProblem = parallel.wallProblem.empty() ? 0 : 1;
+  int wallProblems = 0;
+  MPI_Reduce(&wallProblem, &wallProblems, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
+  if (wallProblem) std::printf("mpi_equivalence: FAIL: %s\n", parallel.wallProblem.c_str());
+  failures += wallProblems;
 
   // The bodies: the same bytes on every rank.
   std::vector<float> rankBodies(parallel.bodies.size() * std::size_t(ranks));
@@ -200,6 +251,33 @@ int main(int argc, char** argv) {
     if (!(dx <= options.positionTolerance))
       fail("positions differ by " + std::to_string(dx) + " m, more than the tolerance " +
            std::to_string(options.positionTolerance) + " m");
+    std::string perRank;
+    double heldSum = 0;
+    for (const double h : heldPerRank) perRank += (perRank.empty() ? "" : ", ") + std::to_string(long(h)), heldSum += h;
+    std::printf("mpi_equivalence: walls: %zu particles, held per rank %s; %llu rebalances, walls shared %llu times\n",
+                parallel.wholeWalls, perRank.c_str(), static_cast<unsigned long long>(parallel.rebalances),
+                static_cast<unsigned long long>(parallel.wallShares));
+    if (parallel.wholeWalls != serial.wholeWalls) fail("the walls put back together are not the whole boundary");
+    if (ranks > 1 && serial.wholeWalls > 0 &&
+        *std::max_element(heldPerRank.begin(), heldPerRank.end()) >= double(serial.wholeWalls))
+      fail("a rank holds the whole boundary: the walls are not split");
+    double largest = 0, wallDifference = 0;
+    if (serial.wallForces.size() != parallel.wallForces.size()) {
+      fail("wall forces: " + std::to_string(serial.wallForces.size()) + " on 1 process, " +
+           std::to_string(parallel.wallForces.size()) + " on " + std::to_string(ranks));
+    } else {
+      for (std::size_t b = 0; b < serial.wallForces.size(); ++b) {
+        largest = std::max(largest, double(serial.wallForces[b].norm()));
+        wallDifference = std::max(wallDifference, double((serial.wallForces[b] - parallel.wallForces[b]).norm()));
+      }
+      const double relative = largest > 0 ? wallDifference / largest : 0;
+      std::printf("mpi_equivalence: wall forces: max |dF| %.3g N, largest |F| %.3g N, relative %.3g\n", wallDifference,
+                  largest, relative);
+      if (largest == 0) fail("no wall force was recorded");
+      if (!(relative <= options.wallForceTolerance))
+        fail("wall forces differ by " + std::to_string(relative) + " of the largest, more than the tolerance " +
+             std::to_string(options.wallForceTolerance));
+    }
     double bodyDifference = 0;
     for (std::size_t k = 0; k < serial.bodies.size() && k < parallel.bodies.size(); ++k)
       bodyDifference = std::max(bodyDifference, std::abs(double(serial.bodies[k]) - parallel.bodies[k]));

@@ -56,6 +56,46 @@ TEST(FluidBlock, NeverStartsCloserThanHalfASpacingToItsFaces) {
   EXPECT_EQ(points.size(), 21u * 21u * 6u);
 }
 
+TEST(StaticBoundary, AssignHoldsASubsetInIdOrderWithTheVolumesOfTheWholeAndFindsItsNeighbours) {
+  // Given a finalized tank boundary (the volumes come from the whole set)
+  const Real dx = Real(0.05);
+  StaticBoundary walls;
+  walls.addObject(sampleTankWalls(Aabb{Vec3::Zero(), Vec3(0.5, 0.3, 0.4)}, dx));
+  const Real h = Real(2) * dx;
+  walls.finalize(CubicSplineKernel(h), dx, gridCellSizeFor(h));
+  const StaticBoundary whole = walls;
+  // When a process keeps the particles with x > 0.3, handed over in reverse order
+  std::vector<StaticBoundary::Particle> kept;
+  for (std::size_t b = whole.size(); b-- > 0;)
+    if (whole.positions()[b].x() > Real(0.3)) kept.push_back(whole.particle(b));
+  walls.assign(kept);
+  // Then it holds exactly those, in id order, with their whole-set volumes,
+  // and its grid finds the same neighbours as the whole set's near x = 0.45
+  ASSERT_EQ(walls.size(), kept.size());
+  EXPECT_EQ(walls.wholeSize(), whole.size());
+  EXPECT_FALSE(walls.holdsWhole());
+  for (std::size_t b = 0; b < walls.size(); ++b) {
+    const std::uint32_t id = walls.ids()[b];
+    if (b > 0) EXPECT_LT(walls.ids()[b - 1], id);
+    EXPECT_EQ(walls.positions()[b], whole.positions()[id]);
+    EXPECT_EQ(walls.volumes()[b], whole.volumes()[id]);
+  }
+  const Vec3 query(0.45, 0.15, 0.02);
+  std::set<std::uint32_t> fromWhole, fromHeld;
+  whole.grid().forEachCandidate(query, [&](std::uint32_t k) {
+    if ((whole.positions()[k] - query).norm() < h) fromWhole.insert(k);
+  });
+  walls.grid().forEachCandidate(query, [&](std::uint32_t k) {
+    if ((walls.positions()[k] - query).norm() < h) fromHeld.insert(walls.ids()[k]);
+  });
+  EXPECT_FALSE(fromWhole.empty());
+  EXPECT_EQ(fromHeld, fromWhole);
+  // and a particle given twice is refused, leaving the held set as it was
+  kept.push_back(kept.front());
+  EXPECT_THROW(walls.assign(kept), std::logic_error);
+  EXPECT_EQ(walls.size(), kept.size() - 1);
+}
+
 class RestingBlock : public ::testing::TestWithParam<KernelChoice> {};
 
 TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {

@@ -107,14 +107,20 @@ class Simulation {
   std::vector<double> decompositionLayout() const {
     return m_decomposition ? m_decomposition->layout() : std::vector<double>{};
   }
-  void restoreDecompositionLayout(std::span<const double> layout) {
-    if (m_decomposition) m_decomposition->restoreLayout(layout);
-  }
+  /// Call before restoreState(): the walls this process holds follow the split.
+  void restoreDecompositionLayout(std::span<const double> layout);
   /// Inside a WholeFluid: this process holds every particle.
   bool holdsWholeFluid() const { return m_whole; }
   /// The fluid particles of every process (fluidCount() on one process, or
   /// inside a WholeFluid).
   std::uint64_t globalFluidCount() const;
+  /// Split among processes: `parts` (each process's part of sums over its
+  /// own particles, or over the walls it holds) become the sums over every
+  /// process, in rank order, on each. Nothing on one process or inside a
+  /// WholeFluid. Call it on all processes alike.
+  void reduceSum(std::span<Vec3> parts) const {
+    if (m_decomposition && !m_whole) m_decomposition->sum(parts);
+  }
   /// Particles removed because they left an open tank over its walls (on all processes).
   std::size_t spilledCount() const { return m_spilled; }
   std::uint64_t stepCount() const { return m_steps; }
@@ -137,7 +143,9 @@ class Simulation {
   const Executor& executor() const { return m_executor; }
   const PhaseProfile& profile() const { return m_profile; }
   const Neighborhood& neighbors() const { return m_neighbors; }
-  /// The static walls and obstacles.
+  /// The static walls and obstacles. Split among processes: the wall
+  /// particles within reach of this process's own fluid (ids() says which),
+  /// and the whole boundary inside a WholeFluid.
   const StaticBoundary& boundary() const;
   /// Bodies: set their state before step(); read force() and torque() after.
   DynamicBoundary& bodies();
@@ -162,8 +170,10 @@ class Simulation {
   /// static boundary particle (boundaryForces()); off by default, since a
   /// scene with only static walls needs it only to measure loads.
   void setRecordBoundaryForces(bool on);
-  /// Force [N] on each static boundary particle from the fluid (of every
-  /// process), as of the step boundaryForcesStep() (the steps counted by stepCount(), 1 = the first).
+  /// Force [N] on each particle of boundary() from the fluid, as of the step
+  /// boundaryForcesStep() (the steps counted by stepCount(), 1 = the first).
+  /// Split among processes: from this process's own fluid only, and from
+  /// all of it inside a WholeFluid.
   std::span<const Vec3> boundaryForces() const;
   std::uint64_t boundaryForcesStep() const;
 
@@ -205,8 +215,10 @@ class Simulation {
   Neighborhood m_neighbors;
   StepPipeline m_pipeline;
   std::shared_ptr<Decomposition> m_decomposition;
-  bool m_whole = false;         ///< a WholeFluid holds every process's particles here
-  FieldId<Real> m_densityRate;  ///< D rho / Dt (continuity only)
+  bool m_whole = false;                        ///< a WholeFluid holds every process's particles here
+  std::optional<StaticBoundary> m_wholeWalls;  ///< inside a WholeFluid: every process's walls
+  std::vector<Vec3> m_wholeWallForces;         ///< and the forces on them from all the fluid
+  FieldId<Real> m_densityRate;                 ///< D rho / Dt (continuity only)
 
   double m_startEnergy = 0;
   std::size_t m_spilled = 0;

@@ -1,6 +1,8 @@
 #include "sph/boundary/StaticBoundary.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace sph {
 
@@ -17,6 +19,29 @@ void StaticBoundary::markFreeSlip(const std::function<bool(const Vec3&)>& isFree
   if (m_finalized) throw std::logic_error("StaticBoundary: markFreeSlip after finalize");
   for (std::size_t b = 0; b < m_positions.size(); ++b)
     if (isFreeSlip(m_positions[b])) m_shearWeights[b] = 0;
+}
+
+void StaticBoundary::assign(std::vector<Particle> particles) {
+  if (!m_finalized) throw std::logic_error("StaticBoundary: assign before finalize");
+  std::sort(particles.begin(), particles.end(), [](const Particle& a, const Particle& b) { return a.id < b.id; });
+  const std::size_t n = particles.size();
+  for (std::size_t b = 0; b < n; ++b)
+    if (particles[b].id >= m_wholeSize || (b > 0 && particles[b].id == particles[b - 1].id))
+      throw std::logic_error("StaticBoundary: assign of a particle not in the boundary, or twice");
+  m_positions.resize(n);
+  m_volumes.resize(n);
+  m_shearWeights.resize(n);
+  m_objects.resize(n);
+  m_ids.resize(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const Particle& p = particles[b];
+    m_positions[b] = p.position;
+    m_volumes[b] = p.volume;
+    m_shearWeights[b] = p.shearWeight;
+    m_objects[b] = p.object;
+    m_ids[b] = p.id;
+  }
+  m_grid.build(m_positions, m_grid.cellSize());
 }
 
 }  // namespace sph

@@ -109,6 +109,49 @@ std::vector<int> exchangeCounts(MPI_Comm comm, const std::vector<std::vector<std
   return receive;
 }
 
+/// Sends out[q] to rank q, for every q; returns what every rank sent this
+/// one, in rank order (T trivially copyable).
+template <class T>
+std::vector<T> exchangeItems(MPI_Comm comm, const std::vector<std::vector<T>>& out) {
+  const std::size_t ranks = out.size();
+  std::vector<int> sendCounts(ranks), sendAt(ranks), receiveCounts(ranks), receiveAt(ranks);
+  std::vector<std::byte> packed;
+  for (std::size_t q = 0; q < ranks; ++q) {
+    sendAt[q] = checkedInt(packed.size());
+    sendCounts[q] = checkedInt(out[q].size() * sizeof(T));
+    const auto* bytes = reinterpret_cast<const std::byte*>(out[q].data());
+    packed.insert(packed.end(), bytes, bytes + out[q].size() * sizeof(T));
+  }
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
+  std::size_t total = 0;
+  for (std::size_t q = 0; q < ranks; ++q) {
+    receiveAt[q] = checkedInt(total);
+    total += std::size_t(receiveCounts[q]);
+  }
+  std::vector<T> in(total / sizeof(T));
+  MPI_Alltoallv(packed.data(), sendCounts.data(), sendAt.data(), MPI_BYTE, in.data(), receiveCounts.data(),
+                receiveAt.data(), MPI_BYTE, comm);
+  return in;
+}
+
+/// Every rank's `mine`, in rank order, on every rank (T trivially copyable).
+template <class T>
+std::vector<T> gatherItems(MPI_Comm comm, const std::vector<T>& mine) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  const int bytes = checkedInt(mine.size() * sizeof(T));
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), at(static_cast<std::size_t>(ranks));
+  MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  std::size_t total = 0;
+  for (std::size_t q = 0; q < counts.size(); ++q) {
+    at[q] = checkedInt(total);
+    total += std::size_t(counts[q]);
+  }
+  std::vector<T> all(total / sizeof(T));
+  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, comm);
+  return all;
+}
+
 }  // namespace
 
 SlabDecomposition::SlabDecomposition(MPI_Comm comm, SlabSettings settings) : m_comm(comm), m_settings(settings) {
@@ -123,6 +166,12 @@ SlabDecomposition::SlabDecomposition(MPI_Comm comm, SlabSettings settings) : m_c
 
 int SlabDecomposition::ownerOf(Real coordinate) const {
   return static_cast<int>(std::upper_bound(m_cuts.begin(), m_cuts.end(), coordinate) - m_cuts.begin());
+}
+
+bool SlabDecomposition::withinReach(int q, Real coordinate) const {
+  const Real reach = gridCellSizeFor(m_haloWidth);  // as buildHalo()
+  return (q == 0 || coordinate >= m_cuts[std::size_t(q - 1)] - reach) &&
+         (q + 1 == m_ranks || coordinate < m_cuts[std::size_t(q)] + reach);
 }
 
 void SlabDecomposition::placeCuts(const Fluid& fluid, bool global) {
@@ -288,6 +337,80 @@ std::size_t SlabDecomposition::gatherAll(Fluid& fluid) const {
   m_gatherSeconds += MPI_Wtime() - begin;
   ++m_gathers;
   return others;
+}
+
+bool SlabDecomposition::shareWalls(StaticBoundary& walls) {
+  if (m_wallsShared && m_wallAxis == m_axis && m_wallCuts == m_cuts) return false;
+  const double begin = MPI_Wtime();
+  const auto x = walls.positions();
+  std::vector<StaticBoundary::Particle> held;
+  if (!m_wallsShared) {  // the start: every rank built the whole boundary
+    if (!walls.holdsWhole()) throw std::logic_error("shareWalls(): the first call needs the whole boundary");
+    for (std::size_t b = 0; b < walls.size(); ++b)
+      if (withinReach(m_rank, x[b][m_axis])) held.push_back(walls.particle(b));
+  } else {
+    // The borders moved: each wall particle goes from its owner under the
+    // old borders (it holds every particle of its slab) to every rank that
+    // reaches it under the new ones, itself included.
+    std::vector<std::vector<StaticBoundary::Particle>> out(static_cast<std::size_t>(m_ranks));
+    for (std::size_t b = 0; b < walls.size(); ++b) {
+      const Real old = x[b][m_wallAxis];
+      if (std::upper_bound(m_wallCuts.begin(), m_wallCuts.end(), old) - m_wallCuts.begin() != m_rank) continue;
+      const Real c = x[b][m_axis];
+      const int owner = ownerOf(c);
+      for (int q = owner; q >= 0 && withinReach(q, c); --q) out[std::size_t(q)].push_back(walls.particle(b));
+      for (int q = owner + 1; q < m_ranks && withinReach(q, c); ++q) out[std::size_t(q)].push_back(walls.particle(b));
+    }
+    held = exchangeItems(m_comm, out);
+  }
+  walls.assign(std::move(held));
+  m_wallsShared = true;
+  m_wallAxis = m_axis;
+  m_wallCuts = m_cuts;
+  m_stats.heldWalls = walls.size();
+  m_stats.wholeWalls = walls.wholeSize();
+  ++m_stats.wallShares;
+  m_stats.migrateSeconds += MPI_Wtime() - begin;
+  return true;
+}
+
+StaticBoundary SlabDecomposition::gatherWalls(const StaticBoundary& held, std::span<const Vec3> forces,
+                                              std::vector<Vec3>& wholeForces) const {
+  const double begin = MPI_Wtime();
+  if (!forces.empty() && forces.size() != held.size())
+    throw std::logic_error("gatherWalls(): one force per held wall particle, or none");
+  int withForces = forces.empty() ? 0 : 1;  // a rank that holds no wall has none
+  MPI_Allreduce(MPI_IN_PLACE, &withForces, 1, MPI_INT, MPI_MAX, m_comm);
+  struct Part {
+    StaticBoundary::Particle particle;
+    Vec3 force;
+  };
+  std::vector<Part> mine(held.size());
+  for (std::size_t b = 0; b < held.size(); ++b)
+    mine[b] = Part{held.particle(b), forces.empty() ? Vec3::Zero() : forces[b]};
+  const std::vector<Part> all = gatherItems(m_comm, mine);
+  // By id: the first copy's data, and every copy's force added in rank order.
+  const std::size_t n = held.wholeSize();
+  std::vector<char> seen(n, 0);
+  std::vector<StaticBoundary::Particle> byId(n);
+  std::vector<Vec3> forceById(n, Vec3::Zero());
+  for (const Part& part : all) {
+    const std::uint32_t id = part.particle.id;
+    if (!seen[id]) byId[id] = part.particle;
+    seen[id] = 1;
+    forceById[id] += part.force;
+  }
+  std::vector<StaticBoundary::Particle> particles;
+  wholeForces.clear();
+  for (std::size_t id = 0; id < n; ++id) {
+    if (!seen[id]) continue;
+    particles.push_back(byId[id]);
+    if (withForces) wholeForces.push_back(forceById[id]);
+  }
+  StaticBoundary whole = held;
+  whole.assign(std::move(particles));
+  m_gatherSeconds += MPI_Wtime() - begin;
+  return whole;
 }
 
 std::vector<double> SlabDecomposition::allValues(double local) const {

@@ -101,6 +101,8 @@ class BoundaryAkinci2012 {
   BoundaryAkinci2012& operator=(BoundaryAkinci2012&&) = default;
 
   const StaticBoundary& walls() const { return m_walls; }
+  /// For a decomposition that shares the walls out (Decomposition::shareWalls).
+  StaticBoundary& walls() { return m_walls; }
   DynamicBoundary& bodies() { return m_bodies; }
   const DynamicBoundary& bodies() const { return m_bodies; }
   Views views() const;

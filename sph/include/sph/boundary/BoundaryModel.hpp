@@ -52,6 +52,7 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
                                  typename Model::ForceTerms terms, std::span<const Vec3> x, std::span<const Real> s,
                                  const Executor& executor, Vec3 vector, Real scalar, std::size_t i) {
   { cmodel.walls() } -> std::same_as<const StaticBoundary&>;
+  { model.walls() } -> std::same_as<StaticBoundary&>;
   { model.bodies() } -> std::same_as<DynamicBoundary&>;
   { cmodel.views() } -> std::same_as<typename Model::Views>;
   cmodel.updateNeighbors(x, scalar, executor, neighbors);

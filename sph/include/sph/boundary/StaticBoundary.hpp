@@ -22,6 +22,10 @@
 ///
 /// The set is built once: positions never move, so its grid is binned once
 /// and never again. There is no velocity array (static means v = 0).
+///
+/// Split among processes (parallel/Decomposition.hpp), a process holds only
+/// the particles near its domain: held(), in the order of their ids (their
+/// index in the whole boundary as built), which assign() replaces.
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +42,16 @@ namespace sph {
 
 class StaticBoundary {
  public:
+  /// One particle with everything finalize() gave it, for a process that
+  /// sends it to another (trivially copyable).
+  struct Particle {
+    Vec3 position;
+    Real volume;
+    Real shearWeight;
+    std::uint32_t object;
+    std::uint32_t id;  ///< its index in the whole boundary
+  };
+
   /// Adds particles of one boundary object (a wall set, an obstacle); returns
   /// the object's index.
   std::uint32_t addObject(std::span<const Vec3> positions);
@@ -63,6 +77,17 @@ class StaticBoundary {
   std::span<const std::uint32_t> objects() const { return m_objects; }
   /// 1 where the wall law acts, 0 on free-slip particles (markFreeSlip).
   std::span<const Real> shearWeights() const { return m_shearWeights; }
+  /// Each held particle's index in the whole boundary (ascending).
+  std::span<const std::uint32_t> ids() const { return m_ids; }
+  /// Particles in the whole boundary (size() when this process holds all).
+  std::size_t wholeSize() const { return m_wholeSize; }
+  bool holdsWhole() const { return m_positions.size() == m_wholeSize; }
+  Particle particle(std::size_t b) const {
+    return Particle{m_positions[b], m_volumes[b], m_shearWeights[b], m_objects[b], m_ids[b]};
+  }
+  /// After finalize(): holds `particles` (of this boundary, any order, no id
+  /// twice) in place of the held ones, sorted by id, and bins them again.
+  void assign(std::vector<Particle> particles);
   const UniformGrid& grid() const { return m_grid; }
   bool finalized() const { return m_finalized; }
 
@@ -71,6 +96,8 @@ class StaticBoundary {
   std::vector<Real> m_volumes;
   std::vector<std::uint32_t> m_objects;
   std::vector<Real> m_shearWeights;
+  std::vector<std::uint32_t> m_ids;
+  std::size_t m_wholeSize = 0;
   std::size_t m_objectCount = 0;
   UniformGrid m_grid;
   bool m_finalized = false;
@@ -93,6 +120,9 @@ void StaticBoundary::finalize(const Kernel& kernel, Real particleSpacing, Real c
     m_volumes[b] = static_cast<Real>(lambda / sum);  // Akinci 2012, eq. (4), calibrated
   }
   if (lattice) std::fill(m_volumes.begin(), m_volumes.end(), latticeCell(kernel.dimensions(), particleSpacing));
+  m_ids.resize(m_positions.size());
+  for (std::size_t b = 0; b < m_ids.size(); ++b) m_ids[b] = static_cast<std::uint32_t>(b);
+  m_wholeSize = m_positions.size();
   m_finalized = true;
 }
 

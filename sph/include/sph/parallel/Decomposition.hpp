@@ -3,7 +3,7 @@
 /// domain decomposition, with no MPI in this header (SlabDecomposition.hpp
 /// is the MPI one). A Simulation without one runs on one process, as before.
 ///
-///   step:  neighbours ─ migrate ─ [z-order] ─ halo ─ lists
+///   step:  neighbours ─ migrate ─ [share walls] ─ [z-order] ─ halo ─ lists
 ///          density ─ exchange(x) ─ ... ─ exchange(v) per Jacobi iteration ...
 ///          guard ─ reduce the boundary forces ─ drop the ghosts
 ///
@@ -18,6 +18,13 @@
 /// summing the ranks' parts in rank order, so that a run on N ranks is the
 /// same bit for bit, run after run, and every rank takes the same decisions
 /// (time step, iterations, guard).
+///
+/// Static walls: after distribute(), and whenever the borders moved, a rank
+/// keeps only the wall particles within the halo width of its domain
+/// (shareWalls()), which are all its own particles can reach. Reactions on a
+/// wall particle come from every rank that holds it, each with its own
+/// particles' part; gatherWalls() puts the whole boundary back together for
+/// probes and output, those parts summed in rank order.
 
 #include <cstdint>
 #include <optional>
@@ -29,6 +36,7 @@
 #include "sph/BlowUpGuard.hpp"
 #include "sph/Fluid.hpp"
 #include "sph/Real.hpp"
+#include "sph/boundary/StaticBoundary.hpp"
 
 namespace sph {
 
@@ -50,6 +58,9 @@ struct DecompositionStats {
   double migrateSeconds = 0;  ///< migration and rebalancing [s]
   double gatherSeconds = 0;   ///< gatherAll(): the whole fluid for probes and reports [s]
   std::uint64_t gathers = 0;
+  std::uint64_t heldWalls = 0;   ///< static wall particles this rank holds, now
+  std::uint64_t wholeWalls = 0;  ///< in the whole boundary
+  std::uint64_t wallShares = 0;  ///< times the held walls changed (the start, each rebalance)
 };
 
 class Decomposition {
@@ -75,6 +86,18 @@ class Decomposition {
   /// the own ones; returns how many (Simulation::WholeFluid). No ghosts may
   /// be present.
   virtual std::size_t gatherAll(Fluid& fluid) const = 0;
+
+  /// Keeps the wall particles within the halo width of this rank's domain,
+  /// fetching from the others those it lacks, when the borders moved since
+  /// the last call (or at the first, when `walls` holds the whole boundary
+  /// on every rank); returns whether the held set changed.
+  virtual bool shareWalls(StaticBoundary& walls) = 0;
+  /// The whole boundary, on every rank: every rank's `held` particles, in id
+  /// order. With `forces` (this rank's part of the reaction on each held
+  /// particle; empty on every rank or on none), `wholeForces` gets each
+  /// particle's parts summed in rank order.
+  virtual StaticBoundary gatherWalls(const StaticBoundary& held, std::span<const Vec3> forces,
+                                     std::vector<Vec3>& wholeForces) const = 0;
 
   /// The reductions: the same on every rank.
   virtual double sum(double local) const = 0;

@@ -8,7 +8,8 @@
 ///        |  ...  |  ...   |  ...   |  ...  |      axis →
 ///             cut0     cut1     cut2
 ///        halo of rank 1: the particles of 0 and 2 (and further, for slabs
-///        thinner than the support radius) within haloWidth of its slab
+///        thinner than the support radius) within haloWidth of its slab;
+///        its walls: the static wall particles within haloWidth of its slab
 ///
 /// The borders are moved (rebalance) when the largest rank's particle count
 /// passes `rebalanceImbalance` times the mean, from a histogram of the
@@ -52,6 +53,9 @@ class SlabDecomposition final : public Decomposition {
   void buildHalo(Fluid& fluid) override;
   void exchange(Fluid& fluid, std::span<const std::string_view> fields) override;
   std::size_t gatherAll(Fluid& fluid) const override;
+  bool shareWalls(StaticBoundary& walls) override;
+  StaticBoundary gatherWalls(const StaticBoundary& held, std::span<const Vec3> forces,
+                             std::vector<Vec3>& wholeForces) const override;
 
   double sum(double local) const override;
   double max(double local) const override;
@@ -66,6 +70,9 @@ class SlabDecomposition final : public Decomposition {
 
   /// The rank whose slab holds `coordinate` along the axis.
   int ownerOf(Real coordinate) const;
+  /// Whether rank q's particles can reach a point at `coordinate` along the
+  /// axis: it lies within the halo reach of q's slab (the ghosts' test).
+  bool withinReach(int q, Real coordinate) const;
 
  private:
   /// Borders that split the particles' coordinates evenly: from each rank's
@@ -84,6 +91,10 @@ class SlabDecomposition final : public Decomposition {
   /// The halo: own particles sent to each rank, ghosts received from each.
   std::vector<std::vector<std::uint32_t>> m_haloSend;
   std::vector<int> m_haloReceive;
+  /// The borders the held walls were shared for (shareWalls()).
+  bool m_wallsShared = false;
+  int m_wallAxis = 0;
+  std::vector<Real> m_wallCuts;
   DecompositionStats m_stats;
   mutable double m_gatherSeconds = 0;  ///< gatherAll() is const: a reduction, not a change of the split
   mutable std::uint64_t m_gathers = 0;
