@@ -389,14 +389,15 @@ if(SPH_WITH_MPI)
   # - 1 rank goes through the decomposition and must match bit for bit;
   # - wcsph: 16 float ulps of the scene's largest coordinate L (the tank),
   #   16 * 2^-23 * 2^floor(log2 L): 1e-6 m for dam-break (L = 0.57 m),
-  #   2e-6 m for floating-box (L = 1 m) and dam-break-on-obstacle (L = 3.2 m);
+  #   and hydrostatic-tank (L = 0.5 m), 2e-6 m for floating-box (L = 1 m),
+  #   4e-6 m for dam-break-on-obstacle (L = 3.2 m);
   # - dfsph stops its Jacobi iterations at a tolerance: a round-off change
   #   can end a step one iteration sooner or later, moving particles by about
   #   eta h per step, 1e-4 * 0.004 m * 50 steps = 2e-5 m.
   # - wall forces are pressure forces, and the EOS turns a density change
   #   into a pressure change c0^2 / (g H) = 100 times larger relative to the
   #   hydrostatic pressure: the density round-off of each case (3e-6 in the
-  #   dam break, 1e-5 with the obstacle, 2e-5 around the box, measured) times
+  #   dam break and the tank, 1e-5 with the obstacle, 2e-5 around the box, measured) times
   #   100, times 3 for other rank counts and rebalances; DFSPH's pressure is
   #   solved, not taken from the EOS, and its iteration count may differ
   #   (above): 2e-3.
@@ -411,7 +412,8 @@ if(SPH_WITH_MPI)
     "dam-break-dfsph|2|50|dam-break --dx 0.004 --solver dfsph|2e-5|2e-3"
     "dam-break-dfsph|4|50|dam-break --dx 0.004 --solver dfsph|2e-5|2e-3"
     "floating-box|2|300|floating-box --dx 0.04|2e-6|6e-3"
-    "dam-break-on-obstacle|2|50|dam-break-on-obstacle|2e-6|3e-3"
+    "dam-break-on-obstacle|2|50|dam-break-on-obstacle|4e-6|3e-3"
+    "hydrostatic-tank|2|100|hydrostatic-tank --dx 0.04|1e-6|1e-3"
   )
   foreach(case IN LISTS mpi_cases)
     string(REPLACE "|" ";" fields "${case}")

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 
 #include "HydrostaticTank.hpp"
 #include "SceneInstance.hpp"
@@ -28,19 +29,18 @@ HydrostaticSample HydrostaticTankScene::measure(const SceneInstance& instance) c
   const auto forces = sim.boundaryForces();
   const auto xb = sim.boundary().positions();
   const Real dx = sim.parameters().particleSpacing;  // a floor particle stands for dx^2 (2D: dx per metre)
-  double forceZ = 0;
-  std::size_t count = 0;
+  // Split among processes: each process's parts of the sums below, summed
+  // over the processes (a floor particle counted by its owner only).
+  double forceZ = 0, count = 0;
   for (std::size_t b = 0; b < forces.size(); ++b)
     if (xb[b].z() < inner.lower.z() && central(xb[b])) {
       forceZ += forces[b].z();
-      if (xb[b].z() > inner.lower.z() - dx) ++count;
+      if (xb[b].z() > inner.lower.z() - dx && sim.ownsPoint(xb[b])) count += 1;
     }
-  if (count > 0)
-    sample.floorPressure = -forceZ / (planar ? static_cast<double>(count) * dx : static_cast<double>(count) * dx * dx);
   // Least-squares line through the interior particles' pressures.
   const auto x = sim.positions();
   const auto p = sim.pressures();
-  double n = 0, sz = 0, szz = 0, sp = 0, szp = 0;
+  double n = 0, sz = 0, szz = 0, sp = 0, szp = 0, outside = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!central(x[i]) || x[i].z() < rc || x[i].z() > m_depth - rc) continue;
     n += 1;
@@ -49,13 +49,20 @@ HydrostaticSample HydrostaticTankScene::measure(const SceneInstance& instance) c
     sp += p[i];
     szp += double(x[i].z()) * p[i];
   }
+  for (const auto& xi : x)
+    if (!inner.contains(xi)) outside += 1;
+  double* parts[] = {&forceZ, &count, &n, &sz, &szz, &sp, &szp, &outside};
+  double sums[std::size(parts)];
+  for (std::size_t k = 0; k < std::size(parts); ++k) sums[k] = *parts[k];
+  sim.reduceSum(sums);
+  for (std::size_t k = 0; k < std::size(parts); ++k) *parts[k] = sums[k];
+  if (count > 0) sample.floorPressure = -forceZ / (planar ? count * dx : count * dx * dx);
   const double denominator = n * szz - sz * sz;
   if (n > 2 && denominator > 0) {
     sample.pressureGradient = (n * szp - sz * sp) / denominator;
     sample.fluidPressureAtFloor = (sp - sample.pressureGradient * sz) / n;
   }
-  for (const auto& xi : x)
-    if (!inner.contains(xi)) ++sample.particlesOutsideTank;
+  sample.particlesOutsideTank = static_cast<std::size_t>(outside);
   return sample;
 }
 

@@ -210,13 +210,19 @@ std::pair<double, double> robustRange(std::vector<double> values) {
 }
 
 void ColourRanges::add(const Simulation& sim) {
-  std::vector<double> pressure(sim.fluidCount()), speed(sim.fluidCount());
-  for (std::size_t i = 0; i < sim.fluidCount(); ++i) {
-    pressure[i] = double(sim.pressures()[i]);
-    speed[i] = double(sim.velocities()[i].norm());
+  // Split among processes: the ranges of a sample, every k-th particle of
+  // each process (k the same on all, so that each particle counts alike),
+  // gathered from all: a colour map needs no more.
+  constexpr std::uint64_t kSampleSize = 1 << 16;
+  const std::uint64_t total = sim.globalFluidCount();
+  const std::size_t stride = sim.holdsPart() ? std::size_t(std::max<std::uint64_t>(1, total / kSampleSize)) : 1;
+  std::vector<double> pressure, speed;
+  for (std::size_t i = 0; i < sim.fluidCount(); i += stride) {
+    pressure.push_back(double(sim.pressures()[i]));
+    speed.push_back(double(sim.velocities()[i].norm()));
   }
-  const auto p = robustRange(std::move(pressure));
-  const auto s = robustRange(std::move(speed));
+  const auto p = robustRange(sim.gatherValues(pressure));
+  const auto s = robustRange(sim.gatherValues(speed));
   if (m_frames++ == 0) {
     m_pressure[0] = p.first, m_pressure[1] = p.second, m_speed[0] = s.first, m_speed[1] = s.second;
     return;

@@ -216,10 +216,7 @@ void SceneRunner::writeFrame() {
     m_series.add(m_simulation.time(), name);
   else
     m_series.record(m_simulation.time(), name);
-  {
-    const Simulation::WholeFluid whole(m_simulation);  // the ranges of every rank's particles
-    m_colourRanges.add(m_simulation);
-  }
+  m_colourRanges.add(m_simulation);  // of every rank's particles
   if (m_root) m_probeTable.flush();
   if (m_bodies) m_bodies->writeFrame(m_report.frames, m_simulation.time(), m_instance.bodySnapshots());
   ++m_report.frames;
@@ -228,8 +225,7 @@ void SceneRunner::writeFrame() {
 
 void SceneRunner::sampleProbes() {
   const auto begin = std::chrono::steady_clock::now();
-  const Simulation::WholeFluid whole(m_simulation);  // probes sample every rank's particles
-  const FluidSampler sampler(m_simulation);
+  const FluidSampler sampler(m_simulation);  // on several ranks, its answers are reduced over them
   std::vector<double> row{m_simulation.time()};
   if (m_probes.sample) {
     const auto values = m_probes.sample(sampler);

@@ -12,7 +12,11 @@
 //   halo reach of its slab, fewer than the whole boundary on 2 ranks or
 //   more; their forces at the last step, put back together over the ranks,
 //   against the serial run's within --wall-force-tolerance (relative to the
-//   largest serial wall force).
+//   largest serial wall force);
+//   the scene's probes at the last step, answered by the ranks together
+//   (FluidSampler's reductions) against the same probes answered from the
+//   whole fluid gathered on every rank: within 1e-9 of max(1, |value|), the
+//   round-off of double sums taken in another order.
 //
 // Exit 0 when all hold, 1 when one fails (one line each), 2 on bad input.
 
@@ -30,6 +34,7 @@
 #include "RunSettings.hpp"
 #include "SceneCatalog.hpp"
 #include "SceneInstance.hpp"
+#include "sph/FluidSampler.hpp"
 #include "sph/parallel/SlabDecomposition.hpp"
 
 namespace {
@@ -99,7 +104,8 @@ struct Run {
   std::vector<Vec3> wallForces;  // the whole boundary's, by id
   std::size_t heldWalls = 0, wholeWalls = 0;
   std::uint64_t wallShares = 0, rebalances = 0;
-  std::string wallProblem;  // this rank's held walls are not those within reach
+  std::string wallProblem;                       // this rank's held walls are not those within reach
+  std::vector<double> probesSplit, probesWhole;  // the scene's probes, by the ranks together / from the whole fluid
   double time = 0;
   bool failed = false;
 };
@@ -134,16 +140,49 @@ Run runScene(const Options& options, std::shared_ptr<SlabDecomposition> decompos
   result.time = sim.time();
   result.bodies = bodyStates(instance);
   result.particles = decomposition ? gatherParticles(sim, MPI_COMM_WORLD) : gatherParticles(sim, MPI_COMM_SELF);
+  // The probes: the scene's, and, at each slab border, the sampler's
+  // queries at the fluid particle nearest to it, moved onto the border
+  // (sums that take particles from both sides).
+  const ProbeSet probes = scene->probes(instance);
+  auto answers = [&](const std::vector<Vec3>& points) {
+    const FluidSampler sampler(sim);
+    std::vector<double> out;
+    if (probes.sample) out = probes.sample(sampler);
+    for (const Vec3& x : points) {
+      out.push_back(sampler.density(x));
+      out.push_back(sampler.pressure(x).value_or(-1.0));
+      out.push_back(sampler.waterHeight(x.x(), x.y(), Real(0), x.z() + Real(0.5)));
+      out.push_back(sampler.frontPosition(x.z()).value_or(-1.0));
+    }
+    return out;
+  };
   result.heldWalls = sim.boundary().size();
   const std::vector<std::uint32_t> held(sim.boundary().ids().begin(), sim.boundary().ids().end());
-  const Simulation::WholeFluid whole(sim);
-  result.wholeWalls = sim.boundary().size();
-  result.wallForces.assign(sim.boundaryForces().begin(), sim.boundaryForces().end());
-  if (decomposition) {
-    result.wallProblem = checkHeldWalls(sim, *decomposition, held);
-    result.wallShares = decomposition->stats().wallShares;
-    result.rebalances = decomposition->stats().rebalances;
+  std::vector<Vec3> points;
+  {
+    const Simulation::WholeFluid whole(sim);
+    result.wholeWalls = sim.boundary().size();
+    result.wallForces.assign(sim.boundaryForces().begin(), sim.boundaryForces().end());
+    if (decomposition) {
+      result.wallProblem = checkHeldWalls(sim, *decomposition, held);
+      result.wallShares = decomposition->stats().wallShares;
+      result.rebalances = decomposition->stats().rebalances;
+      const std::vector<double> layout = decomposition->layout();
+      const int axis = static_cast<int>(layout[0]);
+      for (std::size_t k = 1; k < layout.size(); ++k) {
+        const Real cut = Real(layout[k]);
+        const auto x = sim.positions();
+        std::size_t nearest = 0;
+        for (std::size_t i = 1; i < x.size(); ++i)
+          if (std::abs(x[i][axis] - cut) < std::abs(x[nearest][axis] - cut)) nearest = i;
+        Vec3 point = x[nearest];
+        point[axis] = cut;
+        points.push_back(point);
+      }
+    }
+    result.probesWhole = answers(points);
   }
+  result.probesSplit = answers(points);
   return result;
 }
 
@@ -201,6 +240,20 @@ int main(int argc, char** argv) {
   };
   const Run parallel = runScene(options, decomposition());
   const Run again = runScene(options, decomposition());
+
+  // The probes, on every rank.
+  double probeDifference = parallel.probesSplit.size() == parallel.probesWhole.size() ? 0.0 : 1e30;
+  for (std::size_t k = 0; k < parallel.probesSplit.size() && k < parallel.probesWhole.size(); ++k)
+    probeDifference = std::max(probeDifference, std::abs(parallel.probesSplit[k] - parallel.probesWhole[k]) /
+                                                    std::max(1.0, std::abs(parallel.probesWhole[k])));
+  double worstProbes = probeDifference;
+  MPI_Allreduce(MPI_IN_PLACE, &worstProbes, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  if (rank == 0) {
+    std::printf(
+        "mpi_equivalence: %zu probe values by the ranks together against the whole fluid: max difference %.3g\n",
+        parallel.probesWhole.size(), worstProbes);
+    if (!(worstProbes <= 1e-9)) fail("the probes answered by the ranks together differ from the whole fluid's");
+  }
 
   // The walls each rank holds.
   const double held = double(parallel.heldWalls);

@@ -8,6 +8,10 @@
 ///                 so a point near a wall or the surface is not biased low)
 ///   waterHeight = the highest z on a vertical line where density(x) >= rho0/2
 ///   front       = the largest x of the fluid particles below a height
+///
+/// Split among processes (Simulation::holdsPart), each answers from its own
+/// particles and walls and the answers are reduced over the processes: build
+/// a sampler, and ask it the same questions in the same order, on all of them.
 
 #include <optional>
 
@@ -42,6 +46,9 @@ class FluidSampler {
   std::optional<double> frontPosition(Real zBelow) const;
 
  private:
+  /// density() from this process's particles only.
+  double localDensity(const Vec3& x) const;
+
   const Simulation& m_simulation;
   AnyKernelSet m_kernels;
   UniformGrid m_grid;

@@ -119,8 +119,23 @@ class Simulation {
   /// process, in rank order, on each. Nothing on one process or inside a
   /// WholeFluid. Call it on all processes alike.
   void reduceSum(std::span<Vec3> parts) const {
-    if (m_decomposition && !m_whole) m_decomposition->sum(parts);
+    if (holdsPart()) m_decomposition->sum(parts);
   }
+  void reduceSum(std::span<double> parts) const {
+    if (holdsPart()) m_decomposition->sum(parts);
+  }
+  double reduceMax(double local) const { return holdsPart() ? m_decomposition->max(local) : local; }
+  /// Every process's `local` values, in rank order (`local` on one process).
+  std::vector<double> gatherValues(std::span<const double> local) const {
+    return holdsPart() ? m_decomposition->gatherValues(local) : std::vector<double>(local.begin(), local.end());
+  }
+  /// Split among processes, outside a WholeFluid: this process holds a part
+  /// of the fluid and of the walls, and sums over them need the reductions
+  /// above (FluidSampler, the scenes' probes).
+  bool holdsPart() const { return m_decomposition && !m_whole; }
+  /// Whether this process counts a point at `x` (a wall particle held by
+  /// several) as its own: the one whose domain holds it; always on one process.
+  bool ownsPoint(const Vec3& x) const { return !holdsPart() || m_decomposition->owns(x); }
   /// Particles removed because they left an open tank over its walls (on all processes).
   std::size_t spilledCount() const { return m_spilled; }
   std::uint64_t stepCount() const { return m_steps; }

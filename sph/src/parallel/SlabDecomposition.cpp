@@ -438,6 +438,21 @@ void SlabDecomposition::sum(std::span<Vec3> values) const {
   }
 }
 
+void SlabDecomposition::sum(std::span<double> values) const {
+  const std::size_t n = values.size();
+  std::vector<double> all(n * std::size_t(m_ranks));
+  MPI_Allgather(values.data(), checkedInt(n), MPI_DOUBLE, all.data(), checkedInt(n), MPI_DOUBLE, m_comm);
+  for (std::size_t k = 0; k < n; ++k) {
+    double total = 0;
+    for (int q = 0; q < m_ranks; ++q) total += all[std::size_t(q) * n + k];
+    values[k] = total;
+  }
+}
+
+std::vector<double> SlabDecomposition::gatherValues(std::span<const double> local) const {
+  return gatherItems(m_comm, std::vector<double>(local.begin(), local.end()));
+}
+
 std::optional<Decomposition::RankText> firstOnAnyRank(MPI_Comm comm, const std::optional<std::string>& local) {
   int ranks = 1, rank = 0;
   MPI_Comm_size(comm, &ranks);

@@ -106,6 +106,11 @@ class Decomposition {
   virtual std::vector<double> allValues(double local) const = 0;
   /// Element by element, the ranks' vectors (the same length) summed in rank order.
   virtual void sum(std::span<Vec3> values) const = 0;
+  virtual void sum(std::span<double> values) const = 0;
+  /// Every rank's `local` values (any length), one after the other in rank order.
+  virtual std::vector<double> gatherValues(std::span<const double> local) const = 0;
+  /// Whether `x` lies in this rank's domain: each point lies in one rank's.
+  virtual bool owns(const Vec3& x) const = 0;
   /// The lowest rank that has a `local` text, with that text, on every
   /// rank; nullopt when no rank has one (a problem met by some ranks only:
   /// all must stop together).

@@ -61,6 +61,9 @@ class SlabDecomposition final : public Decomposition {
   double max(double local) const override;
   std::vector<double> allValues(double local) const override;
   void sum(std::span<Vec3> values) const override;
+  void sum(std::span<double> values) const override;
+  std::vector<double> gatherValues(std::span<const double> local) const override;
+  bool owns(const Vec3& x) const override { return ownerOf(x[m_axis]) == m_rank; }
   std::optional<RankText> first(std::optional<std::string> local) const override;
 
   DecompositionStats stats() const override;
