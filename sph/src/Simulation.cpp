@@ -38,6 +38,7 @@ void validate(const FluidParameters& p) {
   require(t.force > 0 && t.force <= 1, "force time-step factor must lie in (0, 1]");
   require(t.viscous > 0 && t.viscous <= 1, "viscous time-step factor must lie in (0, 1]");
   require(t.maxTimeStep > 0, "maximum time step must be positive");
+  require(t.implicitGrowth > 1, "an implicit solver's time step growth factor must exceed 1");
   require(p.reorderInterval >= 0, "reorder interval must not be negative");
   for (const DampingZone& zone : p.dampingZones)
     require(std::isfinite(zone.x0) && std::isfinite(zone.x1) && zone.x0 != zone.x1 && zone.maxRate >= 0 &&
@@ -437,6 +438,10 @@ Real Simulation::chooseTimeStep() const {
   double v2 =
       std::max(m_executor.reduceMax(own, 0.0, [&](std::size_t i) { return v[i].squaredNorm(); }), boundarySpeed2);
   double a2 = m_executor.reduceMax(own, 0.0, [&](std::size_t i) { return a[i].squaredNorm(); });
+  // An implicit solver's pressure acceleration is not in a: the force limit
+  // takes it from the solver (DFSPH at 0.55/30 blew up within 18 steps of
+  // 5 ms without it, docs/validation.md).
+  a2 = std::max(a2, m_solver->lastSquaredAccelerationMax(m_fluid.store(), own, m_executor));
   if (m_decomposition) {
     v2 = m_decomposition->max(v2);
     a2 = m_decomposition->max(a2);
@@ -449,6 +454,10 @@ Real Simulation::chooseTimeStep() const {
   if (aMax > 0) dt = std::min(dt, limits.force * std::sqrt(h / aMax));
   const Real nuMax = std::max(m_parameters.viscosity, m_parameters.effectiveWallViscosity());
   if (nuMax > 0) dt = std::min(dt, limits.viscous * h * h / nuMax);
+  // An implicit solver's steps grow slowly: its warm start and divergence
+  // solve carry the last step's impulses (DFSPH's still tank gained 5 %
+  // energy in 0.33 s with steps free to jump, docs/validation.md).
+  if (m_solver->hasImplicitSolve() && m_lastTimeStep > 0) dt = std::min(dt, limits.implicitGrowth * m_lastTimeStep);
   return dt;
 }
 

@@ -40,6 +40,35 @@ TEST(StillWaterDfsph, HoldsTheHydrostaticPressureAtTheSolverTolerance) {
   for (const auto& x : tank->simulation().positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 
+TEST(StillWaterDfsph, ThirtyLayersDeepKeepsItsCornerParticlesInTheTank) {
+  // Given a still tank 30 particle layers deep (0.4 m at dx 0.4/30 m, 0.2 m
+  // wide: 13,500 particles), DFSPH, whose steps start at the 5 ms cap: at that
+  // dx a 5 ms step lets a corner particle, pressed by its neighbours into the
+  // three walls, ring from step to step until it leaves through the floor
+  // (step 23 before the force limit took DFSPH's pressure acceleration)
+  HydrostaticTankScene scene;
+  scene.width = 0.2;
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.solver = "dfsph";
+  run.particleSpacing = 0.4 / 30;
+  auto tank = buildScene(scene, run);
+  // When it runs for 3 s, averaged over the last 1.5 s
+  const HydrostaticRun result = runHydrostaticTank(tank->scene, *tank->instance, 3.0, 1.5);
+  // Then it does not blow up (energy, domain, density guard)
+  ASSERT_FALSE(result.failure.has_value()) << result.failure->message;
+  // and no particle is behind the walls' particle layer
+  const Vec3 layer = Vec3::Constant(Real(0.5) * tank->simulation().parameters().particleSpacing);
+  const Aabb walls{tank->scene.tankInner().lower - layer, tank->scene.tankInner().upper + layer};
+  for (const auto& x : tank->simulation().positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
+  // and the fluid's pressure at the floor is within 1 % of rho0 g H, as at 20
+  // layers, at a mean density error below the solver's tolerance (the floor
+  // load is not asserted here: in this narrow tank the side walls' friction
+  // carries part of the weight, -1.35 % measured)
+  const double expected = result.expectedBottomPressure;
+  EXPECT_NEAR(result.mean.fluidPressureAtFloor, expected, 0.01 * expected);
+  EXPECT_LT(result.mean.densityError.mean, tank->simulation().parameters().incompressible.densityTolerance);
+}
+
 TEST(DamBreakDfsph, RunsWithFiveTimesTheWcsphTimeStepNearlyIncompressibleAndFollowsTheSurge) {
   // Given the dam-break column at dx = a/15, with DFSPH
   RunSettings run = defaultRun<DamBreakScene>(2);

@@ -11,7 +11,10 @@
 //                   that D rho / Dt -> 0 (with the last step's dt)
 //   forces          the non-pressure accelerations: gravity, viscosity, the
 //                   boundary's friction and, in spray only, repulsion
-//   time step       CFL on the flow speed (no speed of sound)
+//   time step       CFL on the flow speed (no speed of sound), and the force
+//                   limit on the last step's whole acceleration, the density
+//                   solve's pressure included (without it, 5 ms steps at
+//                   0.55/30 let a corner particle ring and leave the tank)
 //   kick            v* = v + dt a
 //   pressure solve  the density solve: v* such that rho_i + dt D rho*/Dt -> rho0,
 //                   then p_i and the impulses' reaction on walls and bodies
@@ -89,7 +92,8 @@ class DivergenceFreeSph final : public PressureSolver {
       : m_factor(fluid.addField<Real>("dfsph_factor", Real(0))),
         m_impulse(fluid.addField<Real>("dfsph_impulse", Real(0))),
         m_densityImpulse(fluid.addField<Real>("dfsph_density_impulse", Real(0))),
-        m_divergenceImpulse(fluid.addField<Real>("dfsph_divergence_impulse", Real(0))) {}
+        m_divergenceImpulse(fluid.addField<Real>("dfsph_divergence_impulse", Real(0))),
+        m_acceleration(fluid.addField<Real>("dfsph_acceleration", Real(0))) {}
 
   void computePressure(StepContext& ctx) override;
   void computeForces(StepContext& ctx) override {
@@ -99,6 +103,11 @@ class DivergenceFreeSph final : public PressureSolver {
     computeParticleReactions(ctx, NoExplicitPressure{}, repulsionFor(ctx.parameters.dimensions));
   }
   Real signalSpeed(const FluidParameters& /*parameters*/) const override { return 0; }
+  double lastSquaredAccelerationMax(const ParticleStore& fluid, std::size_t own,
+                                    const Executor& executor) const override {
+    const Real* a = fluid.get(m_acceleration).data();
+    return executor.reduceMax(own, 0.0, [&](std::size_t i) { return double(a[i]) * double(a[i]); });
+  }
   bool hasImplicitSolve() const override { return true; }
   void solve(StepContext& ctx) override;
   // Its Jacobi iterations read the neighbours' v and s anew each time
@@ -137,6 +146,10 @@ class DivergenceFreeSph final : public PressureSolver {
   // alpha_i, this iteration's s_i, and the step's summed s_i of each solve
   // (divergence with the last step's dt, density with this one's).
   FieldId<Real> m_factor, m_impulse, m_densityImpulse, m_divergenceImpulse;
+  /// |a_i + the density solve's pressure acceleration| of the last step, for
+  /// the force limit of the time step (a field: checkpoints and ranks carry it).
+  FieldId<Real> m_acceleration;
+  std::vector<Vec3> m_predictedVelocity;  ///< v* before the density solve
   /// grad W of every fluid pair of the step, in the neighbour list's order,
   /// and the boundary model's cache of its pairs.
   std::vector<Vec3> m_fluidGradients;
@@ -167,7 +180,16 @@ void DivergenceFreeSph::solve(StepContext& ctx) {
   const Real dt = ctx.dt;
   std::visit(
       [&](const auto& kernels, auto& boundary) {
+        const std::size_t own = ctx.fluid.size();
+        m_predictedVelocity.assign(ctx.fluid.velocities().begin(), ctx.fluid.velocities().begin() + own);
         const auto [iterations, error] = correctDensity(ctx, boundary, dt);
+        {  // the step's whole acceleration: a and the solve's (v - v*) / dt
+          const Vec3* vNew = ctx.fluid.velocities().data();
+          const Vec3* a = ctx.fluid.accelerations().data();
+          const Vec3* vStar = m_predictedVelocity.data();
+          Real* total = ctx.fluid.store().get(m_acceleration).data();
+          ctx.executor.forEach(own, [&](std::size_t i) { total[i] = (a[i] + (vNew[i] - vStar[i]) / dt).norm(); });
+        }
         m_stats.densityIterations = iterations;
         m_stats.densityError = error;
         // Both solves' impulses over this step: p = rho (kappa_density + kappa_divergence dt' / dt).

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sph/Executor.hpp"
 #include "sph/FluidParameters.hpp"
 #include "sph/ParticleStore.hpp"
 #include "sph/StepPipeline.hpp"
@@ -53,6 +54,14 @@ class PressureSolver {
   virtual void computeReactions(StepContext& ctx) = 0;
   /// The signal speed of the CFL condition besides the flow speed [m/s].
   virtual Real signalSpeed(const FluidParameters& parameters) const = 0;
+  /// Stage "time step": for the force limit, the largest squared
+  /// acceleration of the last step over the first `own` particles, where the
+  /// fluid's acceleration field does not hold all of it (an implicit
+  /// solver's pressure acts through the velocities); 0 if it does.
+  virtual double lastSquaredAccelerationMax(const ParticleStore& /*fluid*/, std::size_t /*own*/,
+                                            const Executor& /*executor*/) const {
+    return 0;
+  }
   /// Whether the step has a "pressure solve" stage; then solve() runs after
   /// the kick v += dt a, on the predicted velocity.
   virtual bool hasImplicitSolve() const { return false; }
