@@ -116,7 +116,7 @@ class DivergenceFreeSph final : public PressureSolver {
     return {{"dfsph_factor", "velocity", "dfsph_divergence_impulse"}, {"position", "density", "velocity"}};
   }
   StageFields solveFields() const override {
-    return {{"velocity", "pressure", "dfsph_density_impulse"}, {"velocity", "density"}};
+    return {{"velocity", "pressure", "dfsph_density_impulse", "dfsph_acceleration"}, {"velocity", "density"}};
   }
 
  private:
