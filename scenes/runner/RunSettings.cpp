@@ -30,6 +30,7 @@ constexpr std::array<std::string_view, 2> kPressureForceChoices{"monaghan1992", 
 constexpr std::array<std::string_view, 2> kDensityEquationChoices{"summation", "continuity"};
 constexpr std::array<std::string_view, 3> kDensityDiffusionChoices{"none", "molteni2009", "fourtakas2019"};
 constexpr std::array<std::string_view, 2> kWallFrictionChoices{"law-of-the-wall", "free-slip"};
+constexpr std::array<std::string_view, 2> kForceLimitChoices{"explicit", "total"};
 
 }  // namespace
 
@@ -103,6 +104,12 @@ void RunSettings::declare(SettingVisitor& v) {
       warmStart,
       {"--warm-start", "", "dfsph: fraction of the last step's pressure each solve starts from, [0, 1]; default 1"},
       Range{0, 1, false, false});
+  v.choice(forceLimit,
+           {"--force-limit", "",
+            "what the time step's force limit 0.25 sqrt(h / |a|) sees: explicit, the explicit accelerations (WCSPH's "
+            "whole; DFSPH's without its pressure), or total (dfsph: its density solve's pressure acceleration too, and "
+            "steps that grow by at most 5 % a step; runs SPHERIC at 0.55/30, docs/validation.md)"},
+           kForceLimitChoices);
   v.choice(wallFriction,
            {"--wall-friction", "",
             "shear of the static walls: law-of-the-wall (a smooth floor's friction on water, Spalding's law at the "
@@ -167,6 +174,7 @@ ParameterOverrides RunSettings::overrides() const {
   o.divergenceTolerance = real(divergenceTolerance);
   o.relaxation = real(relaxation);
   o.warmStart = real(warmStart);
+  if (forceLimit == "total") o.solverAcceleration = true;
   if (wallFriction != "law-of-the-wall") o.wallLaw = false;
   return o;
 }
@@ -203,6 +211,8 @@ std::string checkRunSettings(const RunSettings& run, const std::function<bool(st
   if (!solver->traits.iterative && (run.densityTolerance || run.divergenceTolerance))
     return std::string(run.densityTolerance ? "--density-tolerance" : "--divergence-tolerance") +
            " is an iterative solver's: it needs --solver dfsph";
+  if (!solver->traits.iterative && run.forceLimit == "total")
+    return "--force-limit total adds an implicit solver's pressure acceleration: it needs --solver dfsph";
   if (!solver->traits.iterative && (run.relaxation || run.warmStart))
     return std::string(run.relaxation ? "--relaxation" : "--warm-start") +
            " is an iterative solver's: it needs --solver dfsph";

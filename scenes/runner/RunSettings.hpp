@@ -8,7 +8,7 @@
 ///                 overrides of the automatic parameters (sph/ParameterChoice.hpp):
 ///                 --sound-speed --stiffness --cfl --viscosity --alpha
 ///                 --density-tolerance --divergence-tolerance --relaxation
-///                 --warm-start --wall-friction
+///                 --warm-start --force-limit --wall-friction
 ///   run control   --end-time --fps --out --no-output --write-boundary --threads
 ///                 --max-steps --body-rate --checkpoint-every --resume --state-digest
 
@@ -47,6 +47,7 @@ struct RunSettings {
   std::optional<double> divergenceTolerance;     ///< --divergence-tolerance (DFSPH)
   std::optional<double> relaxation;              ///< --relaxation (DFSPH)
   std::optional<double> warmStart;               ///< --warm-start (DFSPH)
+  std::string forceLimit = "explicit";           ///< --force-limit explicit|total (DFSPH)
   std::string wallFriction = "law-of-the-wall";  ///< --wall-friction law-of-the-wall|free-slip
   // run control
   double endTime = 1;              ///< --end-time [s]

@@ -30,6 +30,7 @@ nlohmann::json parametersJson(const Simulation& sim) {
           {"gravity", {p.gravity.x(), p.gravity.y(), p.gravity.z()}},
           {"cfl", p.timeStep.cfl},
           {"max_time_step", p.timeStep.maxTimeStep},
+          {"force_limit", p.timeStep.solverAcceleration ? "total" : "explicit"},
           {"threads", sim.executor().threads()}};
 }
 

@@ -438,10 +438,11 @@ Real Simulation::chooseTimeStep() const {
   double v2 =
       std::max(m_executor.reduceMax(own, 0.0, [&](std::size_t i) { return v[i].squaredNorm(); }), boundarySpeed2);
   double a2 = m_executor.reduceMax(own, 0.0, [&](std::size_t i) { return a[i].squaredNorm(); });
-  // An implicit solver's pressure acceleration is not in a: the force limit
-  // takes it from the solver (DFSPH at 0.55/30 blew up within 18 steps of
-  // 5 ms without it, docs/validation.md).
-  a2 = std::max(a2, m_solver->lastSquaredAccelerationMax(m_fluid.store(), own, m_executor));
+  // An implicit solver's pressure acceleration is not in a: with
+  // solverAcceleration the force limit takes it from the solver (DFSPH at
+  // 0.55/30 blew up within 18 steps of 5 ms without it, docs/validation.md).
+  if (limits.solverAcceleration)
+    a2 = std::max(a2, m_solver->lastSquaredAccelerationMax(m_fluid.store(), own, m_executor));
   if (m_decomposition) {
     v2 = m_decomposition->max(v2);
     a2 = m_decomposition->max(a2);
@@ -457,7 +458,8 @@ Real Simulation::chooseTimeStep() const {
   // An implicit solver's steps grow slowly: its warm start and divergence
   // solve carry the last step's impulses (DFSPH's still tank gained 5 %
   // energy in 0.33 s with steps free to jump, docs/validation.md).
-  if (m_solver->hasImplicitSolve() && m_lastTimeStep > 0) dt = std::min(dt, limits.implicitGrowth * m_lastTimeStep);
+  if (limits.solverAcceleration && m_solver->hasImplicitSolve() && m_lastTimeStep > 0)
+    dt = std::min(dt, limits.implicitGrowth * m_lastTimeStep);
   return dt;
 }
 

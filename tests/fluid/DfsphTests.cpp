@@ -40,17 +40,37 @@ TEST(StillWaterDfsph, HoldsTheHydrostaticPressureAtTheSolverTolerance) {
   for (const auto& x : tank->simulation().positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 
+TEST(StillWaterDfsph, WithTheTotalForceLimitStaysStillAndHydrostatic) {
+  // Given the still tank of the first test with --force-limit total, whose
+  // steps follow DFSPH's pressure acceleration (they gained 5 % energy by
+  // 0.33 s when free to jump; they grow by at most 5 % a step)
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.solver = "dfsph";
+  run.forceLimit = "total";
+  auto tank = buildScene(HydrostaticTankScene{}, run);
+  // When it runs for 3 s, averaged over the last 1.5 s
+  const HydrostaticRun result = runHydrostaticTank(tank->scene, *tank->instance, 3.0, 1.5);
+  // Then no guard stops it, and floor load and fluid pressure at the floor
+  // are within 1 % of rho0 g H, as without it
+  ASSERT_FALSE(result.failure.has_value()) << result.failure->message;
+  const double expected = result.expectedBottomPressure;
+  EXPECT_NEAR(result.mean.floorPressure, expected, 0.01 * expected);
+  EXPECT_NEAR(result.mean.fluidPressureAtFloor, expected, 0.01 * expected);
+}
+
 TEST(StillWaterDfsph, ThirtyLayersDeepKeepsItsCornerParticlesInTheTank) {
   // Given a still tank 30 particle layers deep (0.4 m at dx 0.4/30 m, 0.2 m
   // wide: 13,500 particles), DFSPH, whose steps start at the 5 ms cap: at that
   // dx a 5 ms step lets a corner particle, pressed by its neighbours into the
   // three walls, ring from step to step until it leaves through the floor
-  // (step 23 before the force limit took DFSPH's pressure acceleration)
+  // (step 23 with the default --force-limit explicit); with --force-limit
+  // total, whose limit takes DFSPH's pressure acceleration
   HydrostaticTankScene scene;
   scene.width = 0.2;
   RunSettings run = defaultRun<HydrostaticTankScene>(2);
   run.solver = "dfsph";
   run.particleSpacing = 0.4 / 30;
+  run.forceLimit = "total";
   auto tank = buildScene(scene, run);
   // When it runs for 3 s, averaged over the last 1.5 s
   const HydrostaticRun result = runHydrostaticTank(tank->scene, *tank->instance, 3.0, 1.5);

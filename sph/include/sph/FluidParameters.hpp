@@ -26,17 +26,24 @@ namespace sph {
 ///             force   * sqrt(h / |a|_max),     Monaghan 1992 force limit
 ///             viscous * h^2 / nu,              Morris et al. 1997
 ///             maxTimeStep,
-///             implicitGrowth * dt_last )           implicit solvers only
-/// with h = r_c / 2 the smoothing length; |a|_max includes an implicit
-/// solver's pressure acceleration of the last step. Larger factors mean
-/// fewer, less stable steps; the defaults are the customary values.
+///             implicitGrowth * dt_last )           with solverAcceleration only
+/// with h = r_c / 2 the smoothing length; with solverAcceleration, |a|_max
+/// includes an implicit solver's pressure acceleration of the last step.
+/// Larger factors mean fewer, less stable steps; the defaults are the
+/// customary values.
 struct TimeStepLimits {
   Real cfl = Real(0.4);           ///< (0, 1]; measured stable up to 0.4 with both solvers
   Real force = Real(0.25);        ///< (0, 1]
   Real viscous = Real(0.125);     ///< (0, 1]
   Real maxTimeStep = Real(5e-3);  ///< [s]
-  /// Largest dt_n / dt_{n-1} of an implicit solver (DFSPH): > 1; 1.2 let
-  /// its still tank gain energy, 1.05 did not (docs/validation.md).
+  /// An implicit solver's (DFSPH's) pressure acceleration of the last step
+  /// in the force limit, and its steps growing by at most implicitGrowth
+  /// (--force-limit total): DFSPH at 0.55/30 then runs; off by default,
+  /// because the default SPHERIC run then lost a splash through a side wall
+  /// at 1.48 s (docs/validation.md).
+  bool solverAcceleration = false;
+  /// Largest dt_n / dt_{n-1} with solverAcceleration: > 1; 1.2 let DFSPH's
+  /// still tank gain energy, 1.05 did not (docs/validation.md).
   Real implicitGrowth = Real(1.05);
 };
 

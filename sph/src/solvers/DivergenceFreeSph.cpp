@@ -11,10 +11,11 @@
 //                   that D rho / Dt -> 0 (with the last step's dt)
 //   forces          the non-pressure accelerations: gravity, viscosity, the
 //                   boundary's friction and, in spray only, repulsion
-//   time step       CFL on the flow speed (no speed of sound), and the force
-//                   limit on the last step's whole acceleration, the density
-//                   solve's pressure included (without it, 5 ms steps at
-//                   0.55/30 let a corner particle ring and leave the tank)
+//   time step       CFL on the flow speed (no speed of sound); with
+//                   --force-limit total also the force limit on the last
+//                   step's whole acceleration, the density solve's pressure
+//                   included (without it, 5 ms steps at 0.55/30 let a corner
+//                   particle ring and leave the tank)
 //   kick            v* = v + dt a
 //   pressure solve  the density solve: v* such that rho_i + dt D rho*/Dt -> rho0,
 //                   then p_i and the impulses' reaction on walls and bodies
