@@ -181,10 +181,13 @@ void DivergenceFreeSph::solve(StepContext& ctx) {
   const Real dt = ctx.dt;
   std::visit(
       [&](const auto& kernels, auto& boundary) {
+        // Only the force limit of --force-limit total reads the step's whole acceleration.
+        const bool recordAcceleration = ctx.parameters.timeStep.solverAcceleration;
         const std::size_t own = ctx.fluid.size();
-        m_predictedVelocity.assign(ctx.fluid.velocities().begin(), ctx.fluid.velocities().begin() + own);
+        if (recordAcceleration)
+          m_predictedVelocity.assign(ctx.fluid.velocities().begin(), ctx.fluid.velocities().begin() + own);
         const auto [iterations, error] = correctDensity(ctx, boundary, dt);
-        {  // the step's whole acceleration: a and the solve's (v - v*) / dt
+        if (recordAcceleration) {  // a and the solve's (v - v*) / dt
           const Vec3* vNew = ctx.fluid.velocities().data();
           const Vec3* a = ctx.fluid.accelerations().data();
           const Vec3* vStar = m_predictedVelocity.data();
