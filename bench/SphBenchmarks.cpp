@@ -12,7 +12,9 @@
 // (fluid particles times calls). The step benchmark also reports each
 // phase's wall time per step (Simulation::profile()) and the neighbour
 // search's share of the step. Time is wall-clock time (UseRealTime): the
-// passes run on OpenMP threads.
+// passes run on OpenMP threads. StepScalarPairLoops is the step with the
+// fluid-fluid sums one particle at a time (sph::PairLoops::Scalar), for the
+// vectorised sums' gain in the same run.
 //
 //   build-bench/bench/sph_bench --benchmark_filter=Step --benchmark_repetitions=5
 
@@ -44,7 +46,7 @@ constexpr int kWarmupSteps = 10;  // leaves stepCount() % reorderInterval != 0
 /// Particles along each edge of the still-water cube for a size label.
 int particlesAcrossFor(int size) { return size >= 50000 ? 46 : 22; }
 
-enum class Family { Passes, Step };
+enum class Family { Passes, Step, ScalarStep };
 
 /// A scene and its instance, built once per benchmark configuration.
 template <class S>
@@ -65,6 +67,7 @@ Simulation& stillWater(int size, int threads, Family family) {
     scenes::RunSettings run = tank.defaultRun();
     run.particleSpacing = double(kDx);
     run.threads = threads;
+    if (family == Family::ScalarStep) run.pairLoops = "scalar";
     slot = std::make_unique<Built<scenes::HydrostaticTankScene>>(tank, run);
     for (int s = 0; s < kWarmupSteps; ++s)
       if (slot->simulation().step()) throw std::runtime_error("benchmark tank blew up during warm-up");
@@ -186,15 +189,26 @@ void addPhaseCounters(benchmark::State& state, const PhaseProfile& before, const
     state.counters["neighbor_share"] = (after[Phase::NeighborSearch] - before[Phase::NeighborSearch]) / total;
 }
 
-/// One WCSPH step (Simulation::step). Run with an iteration count that is a
-/// multiple of the reorder interval (25), so the z-order sort is amortised.
-void BM_Step(benchmark::State& state) {
-  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Step);
+void runSteps(benchmark::State& state, Simulation& sim) {
   const PhaseProfile before = sim.profile();
   for (auto _ : state)
     if (sim.step()) state.SkipWithError("the still-water tank blew up");
   addPhaseCounters(state, before, sim.profile());
   setCommonCounters(state, sim);
+}
+
+/// One WCSPH step (Simulation::step). Run with an iteration count that is a
+/// multiple of the reorder interval (25), so the z-order sort is amortised.
+void BM_Step(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::Step);
+  runSteps(state, sim);
+}
+
+/// The same step with the pair sums one particle at a time
+/// (PairLoops::Scalar): the vectorised sums' gain, measured in the same run.
+void BM_StepScalarPairLoops(benchmark::State& state) {
+  Simulation& sim = stillWater(sizeArg(state), threadsArg(state), Family::ScalarStep);
+  runSteps(state, sim);
 }
 
 /// A coupled step with one floating box (scenes/common/FloatingBox): the
@@ -254,12 +268,14 @@ void registerAll() {
             ->MinTime(0.3);
   for (const int size : {10000, 100000})
     for (const int threads : {1, 2})
-      benchmark::RegisterBenchmark("Step", BM_Step)
-          ->Args({size, threads})
-          ->ArgNames({"n", "threads"})
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond)
-          ->Iterations(size >= 50000 ? 25 : 100);
+      for (const auto& [name, fn] :
+           {std::pair<const char*, Fn>{"Step", BM_Step}, {"StepScalarPairLoops", BM_StepScalarPairLoops}})
+        benchmark::RegisterBenchmark(name, fn)
+            ->Args({size, threads})
+            ->ArgNames({"n", "threads"})
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(size >= 50000 ? 25 : 100);
   for (const int threads : {1, 2})
     benchmark::RegisterBenchmark("CoupledStep", BM_CoupledStep)
         ->Args({10000, threads})

@@ -15,6 +15,7 @@ add_library(sph
   src/TriangleMesh.cpp
   src/ParameterChoice.cpp
   src/StateDigest.cpp
+  src/forces/FluidPairSums.cpp
   src/boundary/StaticBoundary.cpp
   src/boundary/DynamicBoundary.cpp
   src/boundary/WallLaw.cpp
@@ -38,3 +39,5 @@ endif()
 # The neighbour search's SIMD and scalar distance tests must round alike
 # (identical lists): no fused multiply-add contraction in either.
 set_source_files_properties(src/NeighborList.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The same for the vectorised pair sums, which must round as the scalar loops do.
+set_source_files_properties(src/forces/FluidPairSums.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -36,6 +36,7 @@ sph_test_suite(unit_tests unit
   unit/WallLawTests.cpp
   unit/PipelineTests.cpp
   unit/DensityDiffusionTests.cpp
+  unit/FluidPairSumsTests.cpp
 )
 target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid
@@ -114,6 +115,7 @@ if(SPH_BUILD_SCENES)
     "dam-break|--wall-repulsion-below is DFSPH's|--wall-repulsion-below 8"
     "dam-break|--wall-repulsion-below|--wall-repulsion-below -1 --solver dfsph"
     "dam-break|--force-limit|--force-limit all --solver dfsph"
+    "dam-break|--pair-loops|--pair-loops simd"
     "hydrostatic-tank|--force-limit total adds an implicit solver's|--force-limit total"
     "dam-break|--rebalance-above|--rebalance-above 0.5"
     "hydrostatic-tank|--sound-speed|--sound-speed 20 --solver dfsph"

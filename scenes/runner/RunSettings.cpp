@@ -31,6 +31,7 @@ constexpr std::array<std::string_view, 2> kDensityEquationChoices{"summation", "
 constexpr std::array<std::string_view, 3> kDensityDiffusionChoices{"none", "molteni2009", "fourtakas2019"};
 constexpr std::array<std::string_view, 2> kWallFrictionChoices{"law-of-the-wall", "free-slip"};
 constexpr std::array<std::string_view, 3> kForceLimitChoices{"auto", "explicit", "total"};
+constexpr std::array<std::string_view, 2> kPairLoopsChoices{"fastest", "scalar"};
 
 }  // namespace
 
@@ -133,6 +134,12 @@ void RunSettings::declare(SettingVisitor& v) {
          {"--no-plots", "", "skip the PNG plots of the probes against the reference data (<out>/plots/)", K::Run});
   v.flag(writeBoundary, {"--write-boundary", "", "also write the boundary particles (boundary.vtp)", K::Run});
   v.integer(threads, {"--threads", "", "OpenMP threads, 0 = all cores", K::Run}, 0, 1024);
+  v.choice(pairLoops,
+           {"--pair-loops", "",
+            "fastest: the fluid pair sums 16 particles at a time where the CPU has AVX-512, or scalar: one at a time; "
+            "the results are the same to the last bit (for measuring one against the other, docs/performance.md)",
+            K::Run},
+           kPairLoopsChoices);
   v.number(rebalanceAbove,
            {"--rebalance-above", "",
             "on several MPI ranks: move the slab borders when the largest rank's particle count passes this many "

@@ -51,14 +51,17 @@ struct RunSettings {
   std::string forceLimit = "auto";               ///< --force-limit auto|explicit|total (auto: total with DFSPH)
   std::string wallFriction = "law-of-the-wall";  ///< --wall-friction law-of-the-wall|free-slip
   // run control
-  double endTime = 1;              ///< --end-time [s]
-  double fps = 50;                 ///< --fps, frames per simulated second
-  std::string outputFolder;        ///< --out, default results/<scene>
-  bool overwrite = false;          ///< --overwrite: replace the run an --out folder holds
-  bool noOutput = false;           ///< --no-output
-  bool noPlots = false;            ///< --no-plots: no <out>/plots/*.png (RunPlots.hpp)
-  bool writeBoundary = false;      ///< --write-boundary
-  int threads = 0;                 ///< --threads, 0 = all cores
+  double endTime = 1;          ///< --end-time [s]
+  double fps = 50;             ///< --fps, frames per simulated second
+  std::string outputFolder;    ///< --out, default results/<scene>
+  bool overwrite = false;      ///< --overwrite: replace the run an --out folder holds
+  bool noOutput = false;       ///< --no-output
+  bool noPlots = false;        ///< --no-plots: no <out>/plots/*.png (RunPlots.hpp)
+  bool writeBoundary = false;  ///< --write-boundary
+  int threads = 0;             ///< --threads, 0 = all cores
+  /// --pair-loops fastest|scalar: the fluid pair sums vectorised where the
+  /// CPU can, or one particle at a time; the same results to the last bit.
+  std::string pairLoops = "fastest";
   std::uint64_t maxSteps = 0;      ///< --max-steps, 0 = no limit
   std::optional<double> bodyRate;  ///< --body-rate, rows of bodies.csv per simulated second
   double checkpointEvery = 0;      ///< --checkpoint-every [simulated s], 0 = none

@@ -92,8 +92,9 @@ SceneInstance::SceneInstance(Scene& scene, const RunSettings& run, std::shared_p
   if (layout.fluid.empty()) throw std::invalid_argument("--dx: the scene holds no fluid particle at this spacing");
   requireMemoryFor(layout.fluid.size(), layout.walls.size() + bodies.size(), fluid);
   const GuardSettings guard = guardFor(layout, m_choice, run.eosChoice(), m_world.get());
-  m_simulation.emplace(fluid, layout.fluid, std::move(layout.walls), guard, Executor(run.threads), std::move(bodies),
-                       std::move(decomposition));
+  m_simulation.emplace(fluid, layout.fluid, std::move(layout.walls), guard,
+                       Executor(run.threads, run.pairLoops == "scalar" ? PairLoops::Scalar : PairLoops::Fastest),
+                       std::move(bodies), std::move(decomposition));
   if (layout.stillWaterLevel) m_simulation->startHydrostatic(*layout.stillWaterLevel);
   if (m_world) m_coupling = std::make_unique<coupling::FluidBodyCoupling>(*m_world, *m_simulation);
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "forces/FluidPairSums.hpp"
 #include "sph/ContinuityDensity.hpp"
 #include "sph/ZOrder.hpp"
 #include "sph/solvers/PressureSolver.hpp"
@@ -327,12 +328,30 @@ std::optional<GuardViolation> Simulation::densityStage(StepContext& ctx) {
         const auto& w = kernels.density;
         const auto views = boundary.views();
         const Real self = m * w.value(Real(0));
-        ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
+        const auto finish = [&](std::size_t i, Real fluidSum) {
+          const Real boundarySum = boundary.densitySum(views, i, x[i], kernels, ctx.neighbors);
+          rho[i] = self + m * fluidSum + rho0 * boundarySum;  // Akinci et al. 2012, eq. (6)
+        };
+        const std::size_t n = ctx.fluid.size();
+        if constexpr (detail::kVectorisableKernel<std::decay_t<decltype(w)>>) {
+          if (detail::fluidPairSumsVectorised(ctx.executor, ctx.fluid.sizeWithGhosts(), pairs.pairCount())) {
+            // 16 particles at a time, the same sums to the last bit (forces/FluidPairSums.hpp).
+            constexpr std::size_t kLanes = detail::kPairSumLanes;
+            const detail::RadialKernel shape = detail::radialKernelOf(w);
+            ctx.executor.forEach((n + kLanes - 1) / kLanes, [&](std::size_t block) {
+              const std::size_t begin = block * kLanes, end = std::min(n, begin + kLanes);
+              Real sums[kLanes];
+              detail::fluidDensitySums(shape, x, pairs, begin, end, sums);
+              for (std::size_t i = begin; i < end; ++i) finish(i, sums[i - begin]);
+            });
+            return;
+          }
+        }
+        ctx.executor.forEach(n, [&](std::size_t i) {
           const Vec3 xi = x[i];
           Real fluidSum = 0;
           for (const std::uint32_t j : pairs.of(i)) fluidSum += w.value((xi - x[j]).norm());
-          const Real boundarySum = boundary.densitySum(views, i, xi, kernels, ctx.neighbors);
-          rho[i] = self + m * fluidSum + rho0 * boundarySum;  // Akinci et al. 2012, eq. (6)
+          finish(i, fluidSum);
         });
       },
       ctx.kernels, ctx.boundary);

@@ -16,12 +16,21 @@
 
 namespace sph {
 
+/// How the sums over each particle's neighbours run where a vectorised loop
+/// exists (forces/FluidPairSums.hpp): Fastest takes the CPU's widest vector
+/// unit, several particles at a time, each summed in the scalar loop's order
+/// with its rounding, so the results are the scalar loop's to the last bit;
+/// Scalar runs one particle at a time (for measuring one against the other).
+enum class PairLoops { Fastest, Scalar };
+
 class Executor {
  public:
   /// threads <= 0 means "all hardware threads".
-  explicit Executor(int threads = 1) : m_threads(threads > 0 ? threads : std::max(1, omp_get_num_procs())) {}
+  explicit Executor(int threads = 1, PairLoops pairLoops = PairLoops::Fastest)
+      : m_threads(threads > 0 ? threads : std::max(1, omp_get_num_procs())), m_pairLoops(pairLoops) {}
 
   int threads() const { return m_threads; }
+  PairLoops pairLoops() const { return m_pairLoops; }
 
   /// Calls body(i) for i in [0, n).
   template <class Body>
@@ -76,6 +85,7 @@ class Executor {
 
  private:
   int m_threads;
+  PairLoops m_pairLoops;
 };
 
 }  // namespace sph

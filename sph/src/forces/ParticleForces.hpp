@@ -26,10 +26,14 @@
 /// particle before the pass instead of twice per pair. Every per-particle sum runs over
 /// the neighbour lists in their fixed order on one thread.
 
+#include <algorithm>
 #include <concepts>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "../solvers/PressureForceMonaghan1992.hpp"
+#include "FluidPairSums.hpp"
 #include "sph/Fluid.hpp"
 #include "sph/Neighborhood.hpp"
 #include "sph/StepPipeline.hpp"
@@ -70,6 +74,40 @@ void forcePass(StepContext& ctx, const Term& term, const Repulsion& repulsion, c
     ctx.executor.forEach(fluid.sizeWithGhosts(), [&](std::size_t i) { ownParts[i] = term.own(p[i], rho[i]); });
   }
   const Real* own = ownParts.data();
+  // Everything after the fluid-fluid sums: the boundary's terms and the total.
+  const auto finish = [&](std::size_t i, const Vec3& pressureSum, const Vec3& viscositySum) {
+    const Vec3 xi = x[i];
+    const Vec3 vi = v[i];
+    const auto terms =
+        boundary.template forceTerms<kViscous>(views, i, xi, vi, p[i], rho[i], term, repulsion, kernels, neighbors);
+    Vec3 ai = g - pressureSum - terms.pressure + terms.repulsion;
+    if constexpr (kViscous) ai += (Real(2) * nu * m) * viscositySum + terms.friction;
+    boundary.applyWallLaw(i, vi, terms.wallLawWeight, terms.wallLawNormal, ai);
+    a[i] = ai;
+  };
+  // The fluid-fluid sums 16 particles at a time where FluidPairSums covers
+  // the kernel and the pressure form (the same sums to the last bit).
+  constexpr bool kVectorisable = kVectorisableKernel<std::decay_t<decltype(gradW)>> &&
+                                 (!Term::kPairs || std::is_same_v<Term, PressureForceMonaghan1992>);
+  if constexpr (kVectorisable) {
+    if (fluidPairSumsVectorised(ctx.executor, fluid.sizeWithGhosts(), pairs.pairCount())) {
+      const RadialKernel shape = radialKernelOf(gradW);
+      std::vector<Vec3> ownAndDensity(fluid.sizeWithGhosts());
+      ctx.executor.forEach(ownAndDensity.size(),
+                           [&](std::size_t i) { ownAndDensity[i] = Vec3(kSeparable ? own[i] : Real(0), rho[i], 0); });
+      FluidForceInputs inputs{x,       v,        ownAndDensity.data(),  Term::kPairs,
+                              Real(0), kViscous, viscW.supportRadius(), viscW.laplacianFactor()};
+      if constexpr (Term::kPairs) inputs.mass = term.mass;
+      const std::size_t n = fluid.size();
+      ctx.executor.forEach((n + kPairSumLanes - 1) / kPairSumLanes, [&](std::size_t block) {
+        const std::size_t begin = block * kPairSumLanes, end = std::min(n, begin + kPairSumLanes);
+        Vec3 pressureSums[kPairSumLanes], viscositySums[kPairSumLanes];
+        fluidForceSums(shape, inputs, pairs, begin, end, pressureSums, viscositySums);
+        for (std::size_t i = begin; i < end; ++i) finish(i, pressureSums[i - begin], viscositySums[i - begin]);
+      });
+      return;
+    }
+  }
   ctx.executor.forEach(fluid.size(), [&](std::size_t i) {
     const Vec3 xi = x[i];
     const Vec3 vi = v[i];
@@ -87,12 +125,7 @@ void forcePass(StepContext& ctx, const Term& term, const Repulsion& repulsion, c
         pressureSum += term.pair(pi, rhoi, p[j], rho[j]) * gradW.gradient(rij, r);
       if constexpr (kViscous) viscositySum += (viscW.laplacian(r) / (rhoi + rho[j])) * (v[j] - vi);
     }
-    const auto terms =
-        boundary.template forceTerms<kViscous>(views, i, xi, vi, pi, rhoi, term, repulsion, kernels, neighbors);
-    Vec3 ai = g - pressureSum - terms.pressure + terms.repulsion;
-    if constexpr (kViscous) ai += (Real(2) * nu * m) * viscositySum + terms.friction;
-    boundary.applyWallLaw(i, vi, terms.wallLawWeight, terms.wallLawNormal, ai);
-    a[i] = ai;
+    finish(i, pressureSum, viscositySum);
   });
 }
 

@@ -51,6 +51,7 @@
 #include <memory>
 #include <vector>
 
+#include "../forces/FluidPairSums.hpp"
 #include "../forces/ParticleForces.hpp"
 #include "sph/Fluid.hpp"
 #include "sph/solvers/PressureSolver.hpp"
@@ -139,6 +140,10 @@ class DivergenceFreeSph final : public PressureSolver {
   template <class Boundary>
   Real densityRate(const StepContext& ctx, const Boundary& boundary, const typename Boundary::Views& views,
                    std::size_t i, const Vec3* v) const;
+  /// use(i, wanted(i) ? densityRate(i) : 0) for every own particle i.
+  template <class Boundary, class Wanted, class Use>
+  void forEachDensityRate(const StepContext& ctx, const Boundary& boundary, const typename Boundary::Views& views,
+                          const Vec3* v, Wanted&& wanted, Use&& use) const;
   /// The pressure the step's impulses amount to over `dt`, kappa_i / dt.
   Real pressureOverDt(const Real* kappaDensity, const Real* kappaDivergence, Real divergenceScale,
                       std::size_t i) const {
@@ -156,6 +161,11 @@ class DivergenceFreeSph final : public PressureSolver {
   /// and the boundary model's cache of its pairs.
   std::vector<Vec3> m_fluidGradients;
   BoundaryAkinci2012::GradientCache m_boundaryGradients;
+  /// The same pairs and gradients lane by lane, in place of m_fluidGradients
+  /// where the vectorised pair sums run (m_vectorised; forces/FluidPairSums.hpp).
+  detail::LaneMajorPairs m_lanePairs;
+  detail::RadialKernel m_gradientShape{};  // the gradient kernel the iterations rebuild grad W with
+  bool m_vectorised = false;
   std::vector<Real> m_impulseOverDensity;  ///< s_i / rho_i of the iteration (applyImpulse)
   Real m_divergenceDt = 0;                 ///< the dt the step's divergence solve used
 };
@@ -224,10 +234,36 @@ void DivergenceFreeSph::computeFactors(StepContext& ctx, const Kernels& kernels,
   const Real dx = ctx.parameters.particleSpacing;
   const NeighborList& pairs = ctx.neighbors.fluid();
   const auto views = boundary.views();
-  m_fluidGradients.resize(pairs.pairCount());
   boundary.resizeGradients(m_boundaryGradients, ctx.neighbors);
   const auto& gradW = kernels.gradient;
-  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
+  const std::size_t n = ctx.fluid.size();
+  // alpha_i from the fluid pairs' sums and the boundary's part.
+  const auto finish = [&](std::size_t i, Vec3 sum, Real squares) {
+    boundary.addGradients(views, i, x[i], kernels, ctx.neighbors, m_boundaryGradients, sum);
+    const Real denominator = sum.squaredNorm() + squares;
+    // An isolated particle has no neighbour to push: no correction.
+    alpha[i] = denominator > Real(1e-6) * m * m / (dx * dx * dx * dx) ? rho[i] / denominator : Real(0);
+  };
+  m_vectorised = false;
+  if constexpr (detail::kVectorisableKernel<std::decay_t<decltype(gradW)>>)
+    m_vectorised = detail::fluidPairSumsVectorised(ctx.executor, ctx.fluid.sizeWithGhosts(), pairs.pairCount()) &&
+                   detail::layOutLaneMajor(pairs, n, ctx.fluid.positions(), ctx.executor, m_lanePairs);
+  if (m_vectorised) {
+    if constexpr (detail::kVectorisableKernel<std::decay_t<decltype(gradW)>>) {
+      const detail::RadialKernel shape = detail::radialKernelOf(gradW);
+      m_gradientShape = shape;
+      ctx.executor.forEach((n + detail::kPairSumLanes - 1) / detail::kPairSumLanes, [&](std::size_t block) {
+        Vec3 sums[detail::kPairSumLanes];
+        Real squares[detail::kPairSumLanes];
+        detail::dfsphFactorSums(shape, m, x, pairs, n, block, m_lanePairs, sums, squares);
+        const std::size_t begin = block * detail::kPairSumLanes, end = std::min(n, begin + detail::kPairSumLanes);
+        for (std::size_t i = begin; i < end; ++i) finish(i, sums[i - begin], squares[i - begin]);
+      });
+    }
+    return;
+  }
+  m_fluidGradients.resize(pairs.pairCount());
+  ctx.executor.forEach(n, [&](std::size_t i) {
     const Vec3 xi = x[i];
     Vec3 sum = Vec3::Zero();
     Real squares = 0;
@@ -240,10 +276,7 @@ void DivergenceFreeSph::computeFactors(StepContext& ctx, const Kernels& kernels,
       sum += g;
       squares += g.squaredNorm();
     }
-    boundary.addGradients(views, i, xi, kernels, ctx.neighbors, m_boundaryGradients, sum);
-    const Real denominator = sum.squaredNorm() + squares;
-    // An isolated particle has no neighbour to push: no correction.
-    alpha[i] = denominator > Real(1e-6) * m * m / (dx * dx * dx * dx) ? rho[i] / denominator : Real(0);
+    finish(i, sum, squares);
   });
 }
 
@@ -263,14 +296,29 @@ void DivergenceFreeSph::applyImpulse(StepContext& ctx, const Boundary& boundary,
   m_impulseOverDensity.resize(ctx.fluid.sizeWithGhosts());
   Real* q = m_impulseOverDensity.data();
   ctx.executor.forEach(ctx.fluid.sizeWithGhosts(), [&](std::size_t i) { q[i] = s[i] / rho[i]; });
-  ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) {
-    const Real si = q[i];
-    Vec3 dv = Vec3::Zero();
-    const Vec3* fluidGradients = m_fluidGradients.data() + pairs.offsets[i];
-    for (const std::uint32_t j : pairs.of(i)) dv += (m * (si + q[j])) * *fluidGradients++;
-    boundary.addImpulse(views, i, si, ctx.neighbors, m_boundaryGradients, dv);
+  if (m_vectorised)  // beside the positions, for one load a pair
+    ctx.executor.forEach(ctx.fluid.sizeWithGhosts(), [&](std::size_t i) { m_lanePairs.xq[i].q = q[i]; });
+  const std::size_t n = ctx.fluid.size();
+  const auto finish = [&](std::size_t i, Vec3 dv) {
+    boundary.addImpulse(views, i, q[i], ctx.neighbors, m_boundaryGradients, dv);
     v[i] -= dv;
-  });
+  };
+  if (m_vectorised) {
+    ctx.executor.forEach((n + detail::kPairSumLanes - 1) / detail::kPairSumLanes, [&](std::size_t block) {
+      Vec3 dv[detail::kPairSumLanes];
+      detail::dfsphImpulseSums(m_gradientShape, m, pairs, n, block, m_lanePairs, dv);
+      const std::size_t begin = block * detail::kPairSumLanes, end = std::min(n, begin + detail::kPairSumLanes);
+      for (std::size_t i = begin; i < end; ++i) finish(i, dv[i - begin]);
+    });
+  } else {
+    ctx.executor.forEach(n, [&](std::size_t i) {
+      const Real si = q[i];
+      Vec3 dv = Vec3::Zero();
+      const Vec3* fluidGradients = m_fluidGradients.data() + pairs.offsets[i];
+      for (const std::uint32_t j : pairs.of(i)) dv += (m * (si + q[j])) * *fluidGradients++;
+      finish(i, dv);
+    });
+  }
   // The step's sum of s, kept in the caller's units (see correctDensity).
   Real* sum = store.get(total).data();
   ctx.executor.forEach(ctx.fluid.size(), [&](std::size_t i) { sum[i] += s[i]; });
@@ -287,6 +335,33 @@ Real DivergenceFreeSph::densityRate(const StepContext& ctx, const Boundary& boun
   for (const std::uint32_t j : pairs.of(i)) rate += m * (vi - v[j]).dot(*fluidGradients++);
   boundary.addDensityRate(views, i, vi, ctx.neighbors, m_boundaryGradients, rate);
   return rate;
+}
+
+template <class Boundary, class Wanted, class Use>
+void DivergenceFreeSph::forEachDensityRate(const StepContext& ctx, const Boundary& boundary,
+                                           const typename Boundary::Views& views, const Vec3* v, Wanted&& wanted,
+                                           Use&& use) const {
+  const std::size_t n = ctx.fluid.size();
+  if (!m_vectorised) {
+    ctx.executor.forEach(n,
+                         [&](std::size_t i) { use(i, wanted(i) ? densityRate(ctx, boundary, views, i, v) : Real(0)); });
+    return;
+  }
+  const NeighborList& pairs = ctx.neighbors.fluid();
+  const Real m = ctx.fluid.mass();
+  ctx.executor.forEach((n + detail::kPairSumLanes - 1) / detail::kPairSumLanes, [&](std::size_t block) {
+    Real rates[detail::kPairSumLanes];
+    detail::dfsphDensityRates(m_gradientShape, m, v, pairs, n, block, m_lanePairs, rates);
+    const std::size_t begin = block * detail::kPairSumLanes, end = std::min(n, begin + detail::kPairSumLanes);
+    for (std::size_t i = begin; i < end; ++i) {
+      Real rate = 0;
+      if (wanted(i)) {
+        rate = rates[i - begin];
+        boundary.addDensityRate(views, i, v[i], ctx.neighbors, m_boundaryGradients, rate);
+      }
+      use(i, rate);
+    }
+  });
 }
 
 template <class Boundary>
@@ -316,14 +391,16 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
   double mean = 0;
   for (;; ++iterations) {
     ctx.neighbors.exchange({"velocity"});
-    ctx.executor.forEach(n, [&](std::size_t i) {
-      const Real predicted = rho[i] + dt * densityRate(ctx, boundary, views, i, v);
-      const Real e = predicted - rho0;
-      error[i] = std::max(e, Real(0));  // compression only: free surfaces may expand
-      // An expanding particle gives back pressure, but never more than
-      // it has: the pressure stays >= 0 (no tension at free surfaces).
-      s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
-    });
+    forEachDensityRate(
+        ctx, boundary, views, v, [](std::size_t) { return true; },
+        [&](std::size_t i, Real rate) {
+          const Real predicted = rho[i] + dt * rate;
+          const Real e = predicted - rho0;
+          error[i] = std::max(e, Real(0));  // compression only: free surfaces may expand
+          // An expanding particle gives back pressure, but never more than
+          // it has: the pressure stays >= 0 (no tension at free surfaces).
+          s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
+        });
     mean = deterministicMean(ctx, error) / rho0;
     if ((iterations >= settings.minIterations && mean <= settings.densityTolerance) ||
         iterations >= settings.maxIterations)
@@ -362,8 +439,7 @@ std::pair<int, double> DivergenceFreeSph::correctDivergence(StepContext& ctx, co
   double mean = 0;
   for (;; ++iterations) {
     ctx.neighbors.exchange({"velocity"});
-    ctx.executor.forEach(n, [&](std::size_t i) {
-      const Real rate = full(i) ? densityRate(ctx, boundary, views, i, v) : Real(0);
+    forEachDensityRate(ctx, boundary, views, v, full, [&](std::size_t i, Real rate) {
       error[i] = dt * std::max(rate, Real(0));
       s[i] = std::max(omega * alpha[i] * rate, -kappa[i]);  // as in correctDensity: pressure stays >= 0
     });

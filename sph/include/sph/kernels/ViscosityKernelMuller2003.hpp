@@ -32,6 +32,7 @@ class ViscosityKernelMuller2003 {
 
   Real supportRadius() const { return m_radius; }
   int dimensions() const { return m_dimensions; }
+  Real laplacianFactor() const { return m_laplacianFactor; }
 
   Real value(Real r) const {
     if (r >= m_radius) return Real(0);

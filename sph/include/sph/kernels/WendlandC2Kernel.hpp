@@ -26,6 +26,11 @@ class WendlandC2Kernel {
 
   Real supportRadius() const { return m_radius; }
   int dimensions() const { return m_dimensions; }
+  /// The factors of value() and derivative(), for the vectorised pair sums
+  /// (forces/FluidPairSums.cpp), which must round exactly as these do.
+  Real invRadius() const { return m_invRadius; }
+  Real valueFactor() const { return m_valueFactor; }
+  Real derivativeFactor() const { return m_derivativeFactor; }
 
   Real value(Real r) const {
     const Real q = r * m_invRadius;
