@@ -161,8 +161,9 @@ class DivergenceFreeSph final : public PressureSolver {
   /// and the boundary model's cache of its pairs.
   std::vector<Vec3> m_fluidGradients;
   BoundaryAkinci2012::GradientCache m_boundaryGradients;
-  /// The same pairs and gradients lane by lane, in place of m_fluidGradients
-  /// where the vectorised pair sums run (m_vectorised; forces/FluidPairSums.hpp).
+  /// The same pairs lane by lane (their gradients rebuilt from the positions,
+  /// the same bits), in place of m_fluidGradients where the vectorised pair
+  /// sums run (m_vectorised; forces/FluidPairSums.hpp).
   detail::LaneMajorPairs m_lanePairs;
   detail::RadialKernel m_gradientShape{};  // the gradient kernel the iterations rebuild grad W with
   bool m_vectorised = false;
