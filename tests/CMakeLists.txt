@@ -242,6 +242,13 @@ if(SPH_BUILD_SCENES)
     add_test(NAME digest_${name}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_digest.sh $<TARGET_FILE:sph_state_digest> ${digest} ${scene} ${flags})
     set_tests_properties(digest_${name} PROPERTIES LABELS digest PROCESSORS 2)
+    # The same digest with the pair sums one particle at a time: on a CPU with
+    # AVX-512 the line above runs the vectorised sums and this one the scalar
+    # loops, which must agree to the last bit (forces/FluidPairSums.hpp).
+    add_test(NAME digest_scalar_${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_digest.sh $<TARGET_FILE:sph_state_digest> ${digest} ${scene} ${flags}
+              --pair-loops scalar)
+    set_tests_properties(digest_scalar_${name} PROPERTIES LABELS digest PROCESSORS 2)
   endforeach()
 endif()
 
