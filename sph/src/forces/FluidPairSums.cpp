@@ -124,11 +124,18 @@ SPH_AVX512 inline Quads loadQuads(const LaneMajorPairs::PositionAndQ* p, const s
           _mm512_shuffle_ps(t1, t3, 0xEE)};
 }
 
+/// The particles [begin, end) of a block, one a lane, and `begin` in the
+/// lanes past `end` (a valid index; those lanes are masked out of every sum).
+struct OwnIndices {
+  std::uint32_t index[16];
+  OwnIndices(std::size_t begin, std::size_t end) {
+    for (std::size_t k = 0; k < 16; ++k) index[k] = static_cast<std::uint32_t>(begin + k < end ? begin + k : begin);
+  }
+};
+
 /// The block's own particles' triples.
 SPH_AVX512 inline Triples ownTriples(const Block& b, const Vec3* v) {
-  std::uint32_t self[16];
-  for (std::uint32_t k = 0; k < 16; ++k) self[k] = static_cast<std::uint32_t>(b.begin + (k < b.end ? k : 0));
-  return loadTriples(v, self);
+  return loadTriples(v, OwnIndices(b.begin, b.begin + b.end).index);
 }
 
 struct Distance {
@@ -316,10 +323,7 @@ SPH_AVX512 inline __mmask16 activeAt(const LaneBlock& b, std::uint32_t step) {
 }
 
 SPH_AVX512 inline Triples ownTriples(const LaneBlock& b, const Vec3* v) {
-  std::uint32_t self[16];
-  for (std::uint32_t k = 0; k < 16; ++k)
-    self[k] = static_cast<std::uint32_t>(b.begin + k < b.end ? b.begin + k : b.begin);
-  return loadTriples(v, self);
+  return loadTriples(v, OwnIndices(b.begin, b.end).index);
 }
 
 }  // namespace
@@ -392,10 +396,7 @@ SPH_AVX512 void dfsphFactorSums(const RadialKernel& gradW, Real mass, const Vec3
 SPH_AVX512 void dfsphImpulseSums(const RadialKernel& gradW, Real mass, const NeighborList& pairs, std::size_t particles,
                                  std::size_t block, const LaneMajorPairs& cache, Vec3* dv) {
   const LaneBlock b = laneBlockOf(pairs, particles, block, cache);
-  std::uint32_t self[16];
-  for (std::uint32_t k = 0; k < 16; ++k)
-    self[k] = static_cast<std::uint32_t>(b.begin + k < b.end ? b.begin + k : b.begin);
-  const Quads i = loadQuads(cache.xq.data(), self);
+  const Quads i = loadQuads(cache.xq.data(), OwnIndices(b.begin, b.end).index);
   const __m512 m = _mm512_set1_ps(mass);
   __m512 dx = _mm512_setzero_ps(), dy = _mm512_setzero_ps(), dz = _mm512_setzero_ps();
   for (std::uint32_t t = 0; t < b.steps; ++t) {
@@ -416,11 +417,9 @@ SPH_AVX512 void dfsphImpulseSums(const RadialKernel& gradW, Real mass, const Nei
 SPH_AVX512 void dfsphDensityRates(const RadialKernel& gradW, Real mass, const Vec3* v, const NeighborList& pairs,
                                   std::size_t particles, std::size_t block, const LaneMajorPairs& cache, Real* rates) {
   const LaneBlock b = laneBlockOf(pairs, particles, block, cache);
-  std::uint32_t self[16];
-  for (std::uint32_t k = 0; k < 16; ++k)
-    self[k] = static_cast<std::uint32_t>(b.begin + k < b.end ? b.begin + k : b.begin);
-  const Quads xi = loadQuads(cache.xq.data(), self);
-  const Triples vi = loadTriples(v, self);
+  const OwnIndices self(b.begin, b.end);
+  const Quads xi = loadQuads(cache.xq.data(), self.index);
+  const Triples vi = loadTriples(v, self.index);
   const __m512 m = _mm512_set1_ps(mass);
   __m512 rate = _mm512_setzero_ps();
   for (std::uint32_t t = 0; t < b.steps; ++t) {
