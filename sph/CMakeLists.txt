@@ -5,6 +5,7 @@ add_library(sph
   src/NeighborList.cpp
   src/Neighborhood.cpp
   src/ZOrder.cpp
+  src/HydrostaticEstimate.cpp
   src/BoxSampling.cpp
   src/ContinuityDensity.cpp
   src/Simulation.cpp

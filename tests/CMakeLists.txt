@@ -37,6 +37,7 @@ sph_test_suite(unit_tests unit
   unit/PipelineTests.cpp
   unit/DensityDiffusionTests.cpp
   unit/FluidPairSumsTests.cpp
+  unit/HydrostaticEstimateTests.cpp
 )
 target_link_libraries(unit_tests PRIVATE ${VTK_LIBRARIES})
 sph_test_suite(fluid_tests fluid

@@ -3,6 +3,8 @@
 /// with and its instance (Simulation, Bullet world). Held by unique_ptr: the
 /// instance and the scene's probes refer to each other.
 
+#include <algorithm>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -37,6 +39,16 @@ RunSettings defaultRun(int threads = 1) {
   RunSettings run = S{}.defaultRun();
   run.threads = threads;
   return run;
+}
+
+/// Wipes the fluid's pressure before the first step: DFSPH's first density
+/// solve then starts from zero, as it did before it started from the
+/// Simulation's hydrostatic estimate (HydrostaticEstimate.hpp).
+inline void startFromZeroPressure(Simulation& sim) {
+  SimulationState state = sim.saveState();
+  for (SimulationState::Field& field : state.fields)
+    if (field.name == "pressure") std::fill(field.bytes.begin(), field.bytes.end(), std::byte{0});
+  sim.restoreState(state);
 }
 
 }  // namespace sph::scenes

@@ -101,10 +101,11 @@ void RunSettings::declare(SettingVisitor& v) {
            Range{0, 0.1, true, false});
   v.number(relaxation, {"--relaxation", "", "dfsph: Jacobi relaxation omega of both solves, (0, 1]; default 0.5"},
            Range{0, 1, true, false});
-  v.number(
-      warmStart,
-      {"--warm-start", "", "dfsph: fraction of the last step's pressure each solve starts from, [0, 1]; default 1"},
-      Range{0, 1, false, false});
+  v.number(warmStart,
+           {"--warm-start", "",
+            "dfsph: fraction of the last step's pressure each solve starts from (the first step's: of the fluid's "
+            "hydrostatic pressure, estimated from the particles), [0, 1]; default 1"},
+           Range{0, 1, false, false});
   v.integer(wallRepulsionBelow,
             {"--wall-repulsion-below", "",
              "dfsph: a fluid particle with fewer fluid + boundary neighbours than this (about 33 in the bulk) feels "

@@ -8,6 +8,7 @@
 
 #include "forces/FluidPairSums.hpp"
 #include "sph/ContinuityDensity.hpp"
+#include "sph/HydrostaticEstimate.hpp"
 #include "sph/ZOrder.hpp"
 #include "sph/solvers/PressureSolver.hpp"
 
@@ -110,6 +111,12 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
     m_densityRate = m_fluid.store().addField<Real>("density_rate", Real(0));
   m_fluid.store().append(fluidPositions.size());
   std::copy(fluidPositions.begin(), fluidPositions.end(), m_fluid.positions().begin());
+  // An implicit solve's first guess (the last step's pressure, later): the
+  // hydrostatic pressure of the fluid at rest. Estimated on the whole fluid,
+  // before the split, so that every process count starts from the same one.
+  if (m_solver->hasImplicitSolve())
+    estimateHydrostaticPressure(fluidPositions, boundary().positions(), parameters.gravity, parameters.restDensity,
+                                parameters.particleSpacing, m_fluid.pressures());
   if (m_decomposition) {
     Aabb region{fluidPositions[0], fluidPositions[0]};
     auto extend = [&](const Vec3& x) {

@@ -241,20 +241,62 @@ INSTANTIATE_TEST_SUITE_P(ResolutionsAndTimeSteps, FloatingBoxAt,
                                   std::to_string(int(std::lround(info.param.timeStepScale * 100))) + "pct";
                          });
 
-TEST(FloatingBoxDfsph, SettlesAtTheArchimedesDraftAsWithWcsph) {
-  // Given the floating-box test's box, with the incompressible solver
+/// The mean drafts of box 0 over (from, to] s, sampled every step, against
+/// the probe's level and against the level of the fluid's own volume.
+struct Drafts {
+  double probe = 0, byVolume = 0;
+};
+Drafts meanDrafts(Floating& scene, double from, double to) {
+  Simulation& sim = scene.simulation();
+  Drafts sum;
+  int samples = 0;
+  while (sim.time() < to) {
+    const auto failure = scene.step();
+    if (failure) throw std::runtime_error(failure->message);
+    if (sim.time() > from) {
+      const double bottom = scene.scene.bottom(*scene.instance, 0);
+      sum.probe += scene.scene.waterLevel(*scene.instance) - bottom;
+      sum.byVolume += scene.scene.levelFromFluidVolume(*scene.instance) - bottom;
+      ++samples;
+    }
+  }
+  return {sum.probe / samples, sum.byVolume / samples};
+}
+
+/// The floating-box test's box at dx 0.04 m with DFSPH, for 2 s; with
+/// `fromZero` its first density solve starts from zero pressure instead of
+/// the Simulation's hydrostatic estimate. The mean drafts over 1.5-2 s.
+std::pair<Drafts, std::unique_ptr<Floating>> floatWithDfsph(bool fromZero) {
   RunSettings run = coarseTank();
   run.solver = "dfsph";
   auto scene = buildScene(FloatingBoxScene{}, run);
-  const double draft = meanDraft(*scene, 1.5, 2.0, 1);
-  // Then it floats upright at the Archimedes draft, within the WCSPH test's
-  // tolerance (measured 0.032 m against 0.050 m, 0.049 m on free-slip tank
-  // walls: at dx 0.04 m the DFSPH box still creeps up at ~3 mm/s at t = 2 s,
-  // so the tank's friction shifts the mean; WCSPH 0.042 m either way)
+  if (fromZero) startFromZeroPressure(scene->simulation());
+  const Drafts drafts = meanDrafts(*scene, 1.5, 2.0);
+  return {drafts, std::move(scene)};
+}
+
+TEST(FloatingBoxDfsph, SettlesAtTheArchimedesDraftOfTheFluidsOwnVolume) {
+  // Given the floating-box test's box (2.5 particles of height at dx 0.04 m)
+  // with the incompressible solver, whose first solve starts from the
+  // water's hydrostatic pressure
+  auto [drafts, scene] = floatWithDfsph(false);
+  // Then, against the level the fluid's own volume gives, it floats at the
+  // Archimedes draft within the WCSPH test's tolerance, 5 % or half a spacing
+  // (measured 0.0493 m against 0.050 m), upright and settled (1.6 mm/s)
   const double expected = 0.5 * 0.1;
-  EXPECT_NEAR(draft, expected, std::max(0.05 * expected, 0.5 * run.particleSpacing));
-  EXPECT_LT(tiltDegrees(scene->world().orientation(0)), 2.0);
-  EXPECT_LT(scene->world().linearVelocity(0).norm(), 0.1);
+  const double tolerance = std::max(0.05 * expected, 0.5 * scene->simulation().parameters().particleSpacing);
+  EXPECT_NEAR(drafts.byVolume, expected, tolerance);
+  EXPECT_LT(tiltDegrees(scene->world().orientation(0)), 1.0);
+  EXPECT_LT(scene->world().linearVelocity(0).norm(), 0.01);
+  // (Against the probe's level it reads 0.076 m: at this dx DFSPH's free
+  // surface stands about a spacing above the level its volume gives, and the
+  // probe reads the top of that layer. At dx 0.03 m the same box reads
+  // 0.060 m by the volume at 2.5 s, still moving: docs/validation.md.)
+  // and started from zero pressure, the water falls and rings while its
+  // pressure builds, and 2 s later the box still rises through the water,
+  // outside that tolerance (measured: 0.024 m, 11 mm/s, tilted 1.05 degrees)
+  auto [fromZero, zeroScene] = floatWithDfsph(true);
+  EXPECT_GT(std::abs(fromZero.byVolume - expected), tolerance);
 }
 
 TEST(FloatingBox2D, SettlesAtTheArchimedesDraft) {

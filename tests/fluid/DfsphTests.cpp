@@ -206,22 +206,79 @@ TEST(DamBreakDfsph, RunsWithFiveTimesTheWcsphTimeStepNearlyIncompressibleAndFoll
   for (const auto& x : sim.positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 
+/// A column 1 m long and 1 m tall (the speed case's, docs/performance.md) in
+/// a tank `tankLength` long and `tankWidth` across.
+DamBreakScene metreColumn(double tankLength, double tankWidth) {
+  DamBreakScene scene;
+  scene.columnWidth = 1;
+  scene.columnHeight = 1;
+  scene.tankLength = tankLength;
+  scene.tankWidth = tankWidth;
+  return scene;
+}
+
+/// The dam break's defaults with DFSPH at spacing `dx`, on 2 threads.
+RunSettings dfsphAt(double dx) {
+  RunSettings run = defaultRun<DamBreakScene>(2);
+  run.particleSpacing = dx;
+  run.solver = "dfsph";
+  return run;
+}
+
+/// The first 40 steps of a column 1 m tall and 1 m long (87 particles each
+/// way at dx 0.0115 m) in a slice 0.1 m across, 68,121 particles, with DFSPH;
+/// `fromZero` wipes the hydrostatic pressure the first solve starts from
+/// (Simulation's estimate, HydrostaticEstimate.hpp).
+struct DeepColumnStart {
+  std::optional<GuardViolation> failure;
+  int steps = 0;
+  int cappedSolves = 0;       ///< density solves that stopped at the iteration cap
+  double worstMeanError = 0;  ///< the largest mean compression over the steps [1]
+};
+DeepColumnStart startADeepColumn(bool fromZero) {
+  auto dam = buildScene(metreColumn(1.5, 0.1), dfsphAt(0.0115));
+  Simulation& sim = dam->simulation();
+  if (fromZero) startFromZeroPressure(sim);
+  DeepColumnStart result;
+  const int cap = sim.parameters().incompressible.maxIterations;
+  while (!result.failure && result.steps < 40) {
+    result.failure = sim.step();
+    ++result.steps;
+    if (sim.lastSolverStats().densityIterations >= cap) ++result.cappedSolves;
+    result.worstMeanError = std::max(result.worstMeanError, densityError(sim).mean);
+  }
+  return result;
+}
+
+TEST(DeepColumnDfsph, StartsFromTheHydrostaticPressureAndKeepsItsSolvesUnderTheCap) {
+  // Given a column 87 particles deep and long, released from rest: its first
+  // density solve starts from the estimated hydrostatic pressure, zero at the
+  // column's face
+  const DeepColumnStart estimated = startADeepColumn(false);
+  // When it runs 40 steps
+  // Then no guard stops it, at most two density solves of the 40 hit the
+  // iteration cap, and the mean compression stays below 0.5 %
+  ASSERT_FALSE(estimated.failure.has_value()) << estimated.failure->message;
+  EXPECT_LE(estimated.cappedSolves, 2);
+  EXPECT_LT(estimated.worstMeanError, 0.005);
+  // and from zero pressure, the column falls while Jacobi iterations carry
+  // the pressure up one particle at a time: nearly every solve hits the cap,
+  // and the energy guard stops the run (measured: 10 capped solves, stopped
+  // at step 13)
+  const DeepColumnStart zero = startADeepColumn(true);
+  EXPECT_GE(zero.cappedSolves, 8);
+  EXPECT_TRUE(zero.failure.has_value());
+}
+
 /// The speed case's dam break (a 1 x 1 x 1 m column in a 4 x 1.5 m tank,
-/// docs/performance.md) at dx 0.06 m with DFSPH and `forceLimit`, run for
+/// docs/performance.md) at dx 0.05 m with DFSPH and `forceLimit`, run for
 /// 1 s: the surge reaches the far wall x = 4 m at about 0.7 s. Returns the
 /// guard's verdict and the simulation.
 std::pair<std::optional<GuardViolation>, std::unique_ptr<SceneUnderTest<DamBreakScene>>> surgeOnTheFarWall(
     const std::string& forceLimit) {
-  DamBreakScene scene;
-  scene.columnWidth = 1;
-  scene.columnHeight = 1;
-  scene.tankLength = 4;
-  scene.tankWidth = 1.5;
-  RunSettings run = defaultRun<DamBreakScene>(2);
-  run.particleSpacing = 0.06;
-  run.solver = "dfsph";
+  RunSettings run = dfsphAt(0.05);
   run.forceLimit = forceLimit;
-  auto dam = buildScene(std::move(scene), run);
+  auto dam = buildScene(metreColumn(4, 1.5), run);
   std::optional<GuardViolation> failure;
   Simulation& sim = dam->simulation();
   while (!failure && sim.time() < 1.0) failure = sim.step();
@@ -229,7 +286,7 @@ std::pair<std::optional<GuardViolation>, std::unique_ptr<SceneUnderTest<DamBreak
 }
 
 TEST(DamBreakDfsph, ItsDefaultStepHoldsTheSurgeAtTheFarWall) {
-  // Given the speed case's column at dx 0.06 m with DFSPH's default force
+  // Given the speed case's column at dx 0.05 m with DFSPH's default force
   // limit, whose step sees the density solve's pressure acceleration
   ASSERT_EQ(RunSettings{}.forceLimit, "auto");
   auto [failure, dam] = surgeOnTheFarWall("auto");
@@ -246,7 +303,8 @@ TEST(DamBreakDfsph, ItsDefaultStepHoldsTheSurgeAtTheFarWall) {
   for (const auto& x : dam->simulation().positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
   // and with the explicit force limit, the default before, whose step does
   // not see that acceleration, the impact throws a particle through the far
-  // wall (measured: particle 50 at x = 4.14 m, t = 0.817 s)
+  // wall (measured: particle 19 at x = 4.10 m, t = 0.811 s; at dx 0.06 m, since the first
+  // solve starts from the hydrostatic pressure, it no longer does)
   auto [explicitFailure, explicitDam] = surgeOnTheFarWall("explicit");
   ASSERT_TRUE(explicitFailure.has_value());
   EXPECT_EQ(explicitFailure->check, "left-domain");

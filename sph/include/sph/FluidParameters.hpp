@@ -67,7 +67,9 @@ struct IncompressibleSettings {
   int maxIterations = 100;                ///< of each solve
   bool divergenceSolve = true;
   Real relaxation = Real(0.5);  ///< Jacobi relaxation omega, (0, 1]
-  Real warmStart = Real(1);     ///< fraction of last step's pressure to start from, [0, 1]
+  /// Fraction of the last step's pressure each solve starts from, [0, 1];
+  /// the first step's density solve: of the hydrostatic estimate.
+  Real warmStart = Real(1);
   /// A fluid particle with fewer fluid + boundary neighbours than this feels
   /// the static walls' repulsion (BoundaryAkinci2012.hpp): the density solve
   /// cannot hold a particle whose thin neighbourhood leaves it below rho0.

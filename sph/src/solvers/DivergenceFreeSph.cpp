@@ -167,8 +167,9 @@ class DivergenceFreeSph final : public PressureSolver {
   detail::LaneMajorPairs m_lanePairs;
   detail::RadialKernel m_gradientShape{};  // the gradient kernel the iterations rebuild grad W with
   bool m_vectorised = false;
-  std::vector<Real> m_impulseOverDensity;  ///< s_i / rho_i of the iteration (applyImpulse)
-  Real m_divergenceDt = 0;                 ///< the dt the step's divergence solve used
+  std::vector<Real> m_impulseOverDensity;        ///< s_i / rho_i of the iteration (applyImpulse)
+  std::vector<Real> m_startPressureOverDensity;  ///< p_i / rho_i the first step's density solve starts from
+  Real m_divergenceDt = 0;                       ///< the dt the step's divergence solve used
 };
 
 void DivergenceFreeSph::computePressure(StepContext& ctx) {
@@ -380,10 +381,20 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
   std::vector<Real> error(n, Real(0));
   const Real omega = settings.relaxation;
 
-  // Warm start: the last step's pressure, as an impulse of this dt.
-  const Real warm = ctx.step > 0 ? settings.warmStart : Real(0);
+  // Warm start: the last step's pressure, as an impulse of this dt. The
+  // first step starts from the fluid's pressure, which the Simulation
+  // estimated hydrostatically (HydrostaticEstimate.hpp): from zero, a deep
+  // column falls while its pressure builds from the floor up.
+  const Real warm = settings.warmStart;
+  const Real* start = kappa;
+  if (ctx.step == 0) {
+    const Real* p = ctx.fluid.pressures().data();
+    m_startPressureOverDensity.resize(n);
+    ctx.executor.forEach(n, [&](std::size_t i) { m_startPressureOverDensity[i] = p[i] / rho[i]; });
+    start = m_startPressureOverDensity.data();
+  }
   ctx.executor.forEach(n, [&](std::size_t i) {
-    s[i] = warm * kappa[i] * dt;
+    s[i] = warm * start[i] * dt;
     kappa[i] = 0;
   });
   if (warm > 0) applyImpulse(ctx, boundary, m_densityImpulse);
