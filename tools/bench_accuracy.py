@@ -16,7 +16,9 @@ speed (the dam break of docs/performance.md, a 1 x 1 x 1.5 m column in a 4 x 1.5
 simulated second, updates/s, bytes per particle, per-phase shares, and from the frames
 the mean compression, front x and highest particle at 0.5, 1.0 and 1.5 s; ~20 min),
 speed-cfl (its DFSPH run at CFL 0.6 instead of 0.4, once: ~1 min), speed-relaxation
-(its DFSPH run with Jacobi relaxation 0.6 instead of 0.5, three runs: ~5 min).
+(its DFSPH run with Jacobi relaxation 0.6 instead of 0.5, three runs: ~5 min), speed-million
+(the same dam break at dx 0.0115, a million fluid particles, DFSPH, its first 60 steps: bytes per
+particle and density iterations; ~3 min).
 --full runs the finer resolutions of the cases that have them (SPHERIC Test 2
 at 0.55/15, /20 and /30: about an hour and a half on 2 cores with all three solvers).
 The scenes must be built (tools/dev bench builds them and runs this script).
@@ -124,7 +126,7 @@ def frame_metrics(folder, times, rest_density=1000.0):
             points, density = frame_stats.read_frame(found[1], "density")
             key = f"{t:.1f}".replace(".", "_")
             figures = frame_stats.figures(points, density, rest_density)
-            for name, value in zip(("compression", "front_x", "top_z"), figures):
+            for name, value in zip(("compression", "median_density", "front_x", "top_z"), figures):
                 out[f"{name}_{key}s"] = value
         return out
     except (ImportError, OSError, ValueError) as e:
@@ -244,10 +246,22 @@ CASES = {
     # With Jacobi relaxation 0.6 instead of 0.5 (--relaxation): fewer iterations, and the bench
     # shows what they do to compression and flow. 0.75 and 1.0 diverged at once.
     "speed-relaxation": speed_case(["dfsph"], ["--relaxation", "0.6"]),
+    # Issue 16's memory goal: the same dam break with a million fluid particles (dx 0.0115 m, the
+    # column 87 particles deep), DFSPH, its first 60 steps (~3 min on 2 cores; dx 0.025 with
+    # --quick): bytes per particle at that size, and that a column this deep starts cleanly.
+    "speed-million": {
+        "scene": "dam-break", "solvers": ["dfsph"],
+        "flags": ["--column-width", "1", "--column-height", "1", "--tank-length", "4", "--tank-width", "1.5",
+                  "--max-steps", "60"],
+        "dx": [0.0115], "end": 1.5, "quick_dx": [0.025], "quick_end": 1.5,
+        "fps": 1, "metrics": speed_metrics,
+        "plots": ["bytes_per_particle"],
+        "labels": {"bytes_per_particle": "peak resident bytes per fluid particle"},
+    },
 }
 SPEED_METRICS = ["wall_per_simulated_second", "bytes_per_particle", "neighbor_search_share", "pressure_share",
                  "forces_share", "output_share", "density_iterations", "compression_0_5s", "compression_1_0s",
-                 "compression_1_5s", "front_x_0_5s", "front_x_1_0s", "front_x_1_5s", "top_z_1_5s", "wall_runs"]
+                 "compression_1_5s", "median_density_0_5s", "median_density_1_0s", "median_density_1_5s", "front_x_0_5s", "front_x_1_0s", "front_x_1_5s", "top_z_1_5s", "wall_runs"]
 METRICS = ["floor_pressure_error", "front_rms_error_Z", "height_rms_mean_m", "p1_peak_error", "p1_patch_peak_error",
            "p1_patch_plateau_error", "p1_impact_time_error_s", "draft_error", "wave_height_error", "surge_rms_m",
            "heave_rms_m", "roll_rms_deg", "wave_decay_per_m", "wave_decay_over_viscous", "mean_density_error", "max_density_error"

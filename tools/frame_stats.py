@@ -3,6 +3,11 @@
 that writes VTK PolyData frames with a density array (ours, SPlisHSPlasH's
 VTK export): at each requested time, the frame nearest to it and
   density_error  the mean over particles of max(rho / rho0 - 1, 0),
+  median_density the median over particles of rho / rho0 - 1: compression
+                 alone does not see a fluid that has come apart (an
+                 incompressible solve lets particles drift apart at zero
+                 pressure); a coherent fluid's median is near 0, as only its
+                 surface layer is short of neighbours,
   front_x        the largest x of any particle,
   top_z          the largest z of any particle.
 
@@ -11,7 +16,7 @@ usage: tools/frame_stats.py SERIES [--times 0.5 1.0 1.5] [--rest-density 1000]
 SERIES is a .pvd file (or a run folder holding fluid.pvd), or a list of
 frame files given as TIME=FILE. It prints one line per time and, with --json,
 writes {"times": [...], "frame_times": [...], "density_error": [...],
-"front_x": [...], "top_z": [...]}. Needs Debian's python3-vtk9 and numpy.
+"median_density": [...], "front_x": [...], "top_z": [...]}. Needs Debian's python3-vtk9 and numpy.
 """
 import argparse
 import json
@@ -52,8 +57,10 @@ def read_frame(path, density_array):
 
 
 def figures(points, density, rest_density):
-    """(mean compression, front x, top z) of one frame."""
-    return (float((density / rest_density - 1.0).clip(min=0.0).mean()), float(points[:, 0].max()),
+    """(mean compression, median rho / rho0 - 1, front x, top z) of one frame."""
+    import numpy
+    relative = density / rest_density - 1.0
+    return (float(relative.clip(min=0.0).mean()), float(numpy.median(relative)), float(points[:, 0].max()),
             float(points[:, 2].max()))
 
 
@@ -75,18 +82,19 @@ def main():
     if not frames:
         sys.exit("frame_stats: no frames")
     interval = min((b[0] - a[0] for a, b in zip(frames, frames[1:]) if b[0] > a[0]), default=float("inf"))
-    out = {"times": [], "frame_times": [], "density_error": [], "front_x": [], "top_z": []}
+    out = {"times": [], "frame_times": [], "density_error": [], "median_density": [], "front_x": [], "top_z": []}
     for t in args.times:
         found = nearest_frame(frames, t, max(0.5 * interval, 0.01))
         if found is None:
             sys.exit(f"frame_stats: no frame near t = {t:g} s")
         time, path = found
         points, density = read_frame(path, args.density_array)
-        error, front, top = figures(points, density, args.rest_density)
-        for key, value in (("times", t), ("frame_times", time), ("density_error", error), ("front_x", front),
-                           ("top_z", top)):
+        error, median, front, top = figures(points, density, args.rest_density)
+        for key, value in (("times", t), ("frame_times", time), ("density_error", error), ("median_density", median),
+                           ("front_x", front), ("top_z", top)):
             out[key].append(value)
-        print(f"t = {time:.4f} s: mean compression {100 * error:.4f} %, front x {front:.3f} m, "
+        print(f"t = {time:.4f} s: mean compression {100 * error:.4f} %, median rho/rho0 - 1 {100 * median:+.3f} %, "
+              f"front x {front:.3f} m, "
               f"top z {top:.3f} m ({path.name}, {len(points)} particles)")
     if args.json:
         tmp = pathlib.Path(args.json + ".tmp")
