@@ -79,7 +79,10 @@ def floating_metrics(run):
     if "archimedes_draft" not in v or not v.get("draft"):
         return {}
     expected = v["archimedes_draft"]
-    return {"draft_error": max(abs(d - expected) for d in v["draft"]) / expected}
+    out = {"draft_error": max(abs(d - expected) for d in v["draft"]) / expected}
+    if v.get("draft_by_fluid_volume"):  # against the level of the fluid's own volume, not the probe's
+        out["draft_error_by_volume"] = max(abs(d - expected) for d in v["draft_by_fluid_volume"]) / expected
+    return out
 
 
 def flume_metrics(run):
@@ -209,8 +212,9 @@ CASES = {
         # dx 0.05 is the coarsest the scene takes (2 dx <= the box's 0.1 m).
         "quick_dx": [0.05, 0.045, 0.04], "quick_end": 0.6,
         "fps": 1, "metrics": floating_metrics,
-        "plots": ["draft_error"],
-        "labels": {"draft_error": "|draft - Archimedes| / Archimedes"},
+        "plots": ["draft_error", "draft_error_by_volume"],
+        "labels": {"draft_error": "|draft - Archimedes| / Archimedes (probe level)",
+                   "draft_error_by_volume": "|draft - Archimedes| / Archimedes (level of the fluid's volume)"},
     },
     "wave-flume": {
         # Ren et al. 2015's box in regular waves (the scene's defaults, 2D): dx 0.03 is the coarsest
@@ -263,7 +267,7 @@ SPEED_METRICS = ["wall_per_simulated_second", "bytes_per_particle", "neighbor_se
                  "forces_share", "output_share", "density_iterations", "compression_0_5s", "compression_1_0s",
                  "compression_1_5s", "median_density_0_5s", "median_density_1_0s", "median_density_1_5s", "front_x_0_5s", "front_x_1_0s", "front_x_1_5s", "top_z_1_5s", "wall_runs"]
 METRICS = ["floor_pressure_error", "front_rms_error_Z", "height_rms_mean_m", "p1_peak_error", "p1_patch_peak_error",
-           "p1_patch_plateau_error", "p1_impact_time_error_s", "draft_error", "wave_height_error", "surge_rms_m",
+           "p1_patch_plateau_error", "p1_impact_time_error_s", "draft_error", "draft_error_by_volume", "wave_height_error", "surge_rms_m",
            "heave_rms_m", "roll_rms_deg", "wave_decay_per_m", "wave_decay_over_viscous", "mean_density_error", "max_density_error"
            ] + SPEED_METRICS
 COLUMNS = ["case", "solver", "dx", "fluid_particles", "steps", "simulated_time", "wall_seconds",
@@ -393,6 +397,8 @@ def speed_summary(row):
     parts.append("phases " + ", ".join(f"{n} {100 * float(v):.0f} %" for n, v in shares if v != ""))
     if series("compression", 100, 3):
         parts.append(f"compression {series('compression', 100, 3)} %")
+    if series("median_density", 100, 3):
+        parts.append(f"median rho/rho0 - 1 {series('median_density', 100, 3)} %")
     if series("front_x", 1, 2):
         parts.append(f"front x {series('front_x', 1, 2)} m")
     if row.get("top_z_1_5s"):
@@ -413,7 +419,7 @@ def markdown_table(rows, header_line):
                 short = {"floor_pressure_error": "floor p", "front_rms_error_Z": "front RMS Z",
                          "height_rms_mean_m": "H1-4 RMS", "p1_peak_error": "P1 peak",
                          "p1_patch_peak_error": "P1 patch peak",
-                         "draft_error": "draft", "wave_height_error": "wave H", "roll_rms_deg": "roll RMS",
+                         "draft_error": "draft", "draft_error_by_volume": "by volume", "wave_height_error": "wave H", "roll_rms_deg": "roll RMS",
                          "wave_decay_per_m": "H decay", "wave_decay_over_viscous": "vs viscous"}[name]
                 if name == "height_rms_mean_m":
                     errors.append(f"{short} {float(row[name]):.3f} m")
