@@ -24,6 +24,13 @@ class ColumnGrid {
       if (std::abs(down[a]) < std::abs(down[axis])) axis = a;
     m_across[0] = down.cross(Vec3(Vec3::Unit(axis))).normalized();
     m_across[1] = down.cross(m_across[0]);
+    // Anchored on the fluid's lowest coordinate, half a cell back: a lattice's
+    // columns sit in the cells' middles, never on their borders.
+    for (int k = 0; k < 2; ++k) {
+      m_origin[k] = std::numeric_limits<Real>::max();
+      for (const Vec3& x : fluid) m_origin[k] = std::min(m_origin[k], m_across[k].dot(x));
+      m_origin[k] -= Real(0.5) * spacing;
+    }
     std::int64_t lower[2] = {std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max()};
     std::int64_t upper[2] = {std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min()};
     for (const auto set : {fluid, walls})
@@ -41,16 +48,23 @@ class ColumnGrid {
   std::size_t size(int k) const { return m_size[k]; }
   std::size_t columns() const { return m_size[0] * m_size[1]; }
   std::size_t columnOf(const Vec3& x) const {
-    return std::size_t(cell(x, 0) - m_lower[0]) * m_size[1] + std::size_t(cell(x, 1) - m_lower[1]);
+    // Clamped: a recomputed cell index may differ by one rounding from the bounds' pass.
+    auto index = [&](int k) {
+      return std::size_t(std::clamp<std::int64_t>(cell(x, k) - m_lower[k], 0, std::int64_t(m_size[k]) - 1));
+    };
+    return index(0) * m_size[1] + index(1);
   }
   Real heightOf(const Vec3& x) const { return -m_down.dot(x); }
 
  private:
-  std::int64_t cell(const Vec3& x, int k) const { return std::int64_t(std::floor(m_across[k].dot(x) / m_spacing)); }
+  std::int64_t cell(const Vec3& x, int k) const {
+    return std::int64_t(std::floor((m_across[k].dot(x) - m_origin[k]) / m_spacing));
+  }
 
   Vec3 m_down;
   Real m_spacing;
   Vec3 m_across[2];
+  Real m_origin[2] = {0, 0};
   std::int64_t m_lower[2] = {0, 0};
   std::size_t m_size[2] = {0, 0};
 };

@@ -186,7 +186,7 @@ StepPipeline Simulation::buildPipeline() const {
     const PressureSolver::StageFields solve = m_solver->solveFields();
     stages.push_back({"pressure solve",
                       Phase::Pressure,
-                      {"velocity", "density", "neighbours", "dt"},
+                      {"velocity", "density", "pressure", "neighbours", "dt"},
                       solve.writes,
                       solve.neighbourReads,
                       &runSolverSolve});

@@ -102,6 +102,30 @@ TEST(HydrostaticEstimate, FallsToZeroAtTheFaceOfAColumnWithoutItsGateNoSteeperTh
             << fluid[i].transpose() << " / " << fluid[j].transpose();
 }
 
+TEST(HydrostaticEstimate, FeelsADryFloorOnEitherSide) {
+  // Given a block 0.4 m long and 0.3 m tall in the middle of a dry floor
+  // 1 m long (x from 0.3 to 0.7 m), in a tank with side walls: its faces
+  // look one to each end of the grid's rows
+  const int ny = 3, nz = 15;
+  std::vector<Vec3> fluid = block(20, ny, nz, Real(0.3));
+  std::vector<Vec3> walls = floorUnder(50, ny);
+  for (int k = 0; k < 20; ++k)
+    for (int i = -1; i <= 50; ++i)
+      for (int j = -1; j <= ny; ++j)
+        if (i < 0 || i == 50 || j < 0 || j == ny)
+          walls.emplace_back((Real(i) + Real(0.5)) * kDx, (Real(j) + Real(0.5)) * kDx, (Real(k) + Real(0.5)) * kDx);
+  std::vector<Real> p(fluid.size());
+  estimateHydrostaticPressure(fluid, walls, Vec3(0, 0, -kG), kRho0, kDx, p);
+  // Then each face column carries half a layer's weight, and each particle
+  // the smaller of its depth and its distance to the nearer face
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const Vec3& x = fluid[i];
+    const Real face = std::min(x.x() - Real(0.3), Real(0.7) - x.x());
+    const Real depth = Real(0.3) - x.z();
+    ASSERT_NEAR(p[i], kRho0 * kG * std::min(face, depth), kTolerance) << x.transpose();
+  }
+}
+
 TEST(HydrostaticEstimate, IsZeroWithoutGravity) {
   const std::vector<Vec3> fluid = block(4, 4, 4);
   std::vector<Real> p(fluid.size(), Real(1));

@@ -4,19 +4,28 @@
 /// from.
 ///
 /// Particles are binned into vertical columns, cells of one spacing across
-/// gravity. A column's own surface lies half a spacing above its highest
-/// fluid particle (where a lattice filled to a level puts its top row); a
-/// column without fluid offers the top of its walls (a dry floor) and an
-/// empty one nothing. The surface a particle feels is the lowest of
-///   (a column's own surface) + (the horizontal distance to that column),
-/// a free surface that slopes at most 45 degrees: the lower envelope, by an
-/// 8-neighbour chamfer distance transform of the columns. Each particle gets
-///   p_i = rho0 |g| max(surface over its column - its height, 0).
+/// gravity (anchored on the fluid, so that a lattice's columns fall in the
+/// cells' middles). A column's own surface lies half a spacing above its
+/// highest fluid particle (where a lattice filled to a level puts its top
+/// row); a column without fluid has the top of its walls as its surface (a
+/// dry floor); an empty column has none and is never dry. Each particle gets
+///   p_i = rho0 |g| max(min(below_i, beside_i), 0),
+///   below_i   its depth below its own column's surface,
+///   beside_i  the horizontal distance from its column to the nearest column
+///             that is dry at its height (surface below that height), less
+///             half a spacing: an 8-neighbour chamfer distance transform of
+///             the columns, one level of one spacing at a time.
 /// In a tank at rest that is the hydrostatic pressure. Behind a dam that has
 /// just gone, the pressure falls to zero at the front face and rises inward
 /// with a slope of rho0 |g|, never steeper, so the first step does not blast
-/// the front face apart. Under a floating body and under an overhang it is
-/// a guess: the solve that starts from it corrects it.
+/// the front face apart.
+///
+/// Where it is only a guess: under a floating body (the body is not a wall
+/// here: too little pressure, which the solve builds up), and fluid above an
+/// air gap in its own column, a drop over a pool, where the pool gets the
+/// drop's weight and the gap's depth too (too much: DFSPH's solve counts
+/// compression only and does not take an over-estimate back before the
+/// first drift).
 ///
 /// Why a solver needs it: the Jacobi iterations of DFSPH carry a pressure
 /// about one particle further per iteration. Started from zero, a column
