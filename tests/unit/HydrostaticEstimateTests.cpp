@@ -34,16 +34,23 @@ std::vector<Vec3> floorUnder(int nx, int ny) {
   return x;
 }
 
+/// An open tank over [0, nx dx] x [0, ny dx]: its floor, then side walls one
+/// particle thick and `layers` particles tall around it.
+std::vector<Vec3> tankWalls(int nx, int ny, int layers) {
+  std::vector<Vec3> x = floorUnder(nx, ny);
+  for (int k = 0; k < layers; ++k)
+    for (int i = -1; i <= nx; ++i)
+      for (int j = -1; j <= ny; ++j)
+        if (i < 0 || i == nx || j < 0 || j == ny)
+          x.emplace_back((Real(i) + Real(0.5)) * kDx, (Real(j) + Real(0.5)) * kDx, (Real(k) + Real(0.5)) * kDx);
+  return x;
+}
+
 TEST(HydrostaticEstimate, IsTheHydrostaticPressureOfATankAtRest) {
   // Given still water 20 layers deep (its surface at z = 0.4 m) that fills a
   // tank from wall to wall: the walls hold it on every side
   const std::vector<Vec3> fluid = block(8, 6, 20);
-  std::vector<Vec3> walls = floorUnder(8, 6);
-  for (int k = 0; k < 25; ++k)
-    for (int i = -1; i <= 8; ++i)
-      for (int j = -1; j <= 6; ++j)
-        if (i < 0 || i == 8 || j < 0 || j == 6)
-          walls.emplace_back((Real(i) + Real(0.5)) * kDx, (Real(j) + Real(0.5)) * kDx, (Real(k) + Real(0.5)) * kDx);
+  const std::vector<Vec3> walls = tankWalls(8, 6, 25);
   std::vector<Real> p(fluid.size());
   estimateHydrostaticPressure(fluid, walls, Vec3(0, 0, -kG), kRho0, kDx, p);
   // Then every particle gets rho0 g times its depth below the surface
@@ -74,12 +81,7 @@ TEST(HydrostaticEstimate, FallsToZeroAtTheFaceOfAColumnWithoutItsGateNoSteeperTh
   // beyond its face at x = 0.6 m (dry), in a tank with side walls
   const int nx = 30, ny = 3, nz = 20;
   const std::vector<Vec3> fluid = block(nx, ny, nz);
-  std::vector<Vec3> walls = floorUnder(50, ny);
-  for (int k = 0; k < 25; ++k)
-    for (int i = -1; i <= 50; ++i)
-      for (int j = -1; j <= ny; ++j)
-        if (i < 0 || i == 50 || j < 0 || j == ny)
-          walls.emplace_back((Real(i) + Real(0.5)) * kDx, (Real(j) + Real(0.5)) * kDx, (Real(k) + Real(0.5)) * kDx);
+  const std::vector<Vec3> walls = tankWalls(50, ny, 25);
   std::vector<Real> p(fluid.size());
   estimateHydrostaticPressure(fluid, walls, Vec3(0, 0, -kG), kRho0, kDx, p);
   const Real perLayer = kRho0 * kG * kDx;
@@ -108,12 +110,7 @@ TEST(HydrostaticEstimate, FeelsADryFloorOnEitherSide) {
   // look one to each end of the grid's rows
   const int ny = 3, nz = 15;
   std::vector<Vec3> fluid = block(20, ny, nz, Real(0.3));
-  std::vector<Vec3> walls = floorUnder(50, ny);
-  for (int k = 0; k < 20; ++k)
-    for (int i = -1; i <= 50; ++i)
-      for (int j = -1; j <= ny; ++j)
-        if (i < 0 || i == 50 || j < 0 || j == ny)
-          walls.emplace_back((Real(i) + Real(0.5)) * kDx, (Real(j) + Real(0.5)) * kDx, (Real(k) + Real(0.5)) * kDx);
+  const std::vector<Vec3> walls = tankWalls(50, ny, 20);
   std::vector<Real> p(fluid.size());
   estimateHydrostaticPressure(fluid, walls, Vec3(0, 0, -kG), kRho0, kDx, p);
   // Then each face column carries half a layer's weight, and each particle

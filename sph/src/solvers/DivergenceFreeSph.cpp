@@ -167,9 +167,8 @@ class DivergenceFreeSph final : public PressureSolver {
   detail::LaneMajorPairs m_lanePairs;
   detail::RadialKernel m_gradientShape{};  // the gradient kernel the iterations rebuild grad W with
   bool m_vectorised = false;
-  std::vector<Real> m_impulseOverDensity;        ///< s_i / rho_i of the iteration (applyImpulse)
-  std::vector<Real> m_startPressureOverDensity;  ///< p_i / rho_i the first step's density solve starts from
-  Real m_divergenceDt = 0;                       ///< the dt the step's divergence solve used
+  std::vector<Real> m_impulseOverDensity;  ///< s_i / rho_i of the iteration (applyImpulse)
+  Real m_divergenceDt = 0;                 ///< the dt the step's divergence solve used
 };
 
 void DivergenceFreeSph::computePressure(StepContext& ctx) {
@@ -387,11 +386,12 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
   // column falls while its pressure builds from the floor up.
   const Real warm = settings.warmStart;
   const Real* start = kappa;
+  std::vector<Real> estimated;  // p_i / rho_i of the estimate, the first step only
   if (ctx.step == 0) {
     const Real* p = ctx.fluid.pressures().data();
-    m_startPressureOverDensity.resize(n);
-    ctx.executor.forEach(n, [&](std::size_t i) { m_startPressureOverDensity[i] = p[i] / rho[i]; });
-    start = m_startPressureOverDensity.data();
+    estimated.resize(n);
+    ctx.executor.forEach(n, [&](std::size_t i) { estimated[i] = p[i] / rho[i]; });
+    start = estimated.data();
   }
   ctx.executor.forEach(n, [&](std::size_t i) {
     s[i] = warm * start[i] * dt;
