@@ -51,8 +51,10 @@ void RunSettings::declare(SettingVisitor& v) {
             "equation of state of wcsph: tait (p = B ((rho/rho0)^7 - 1)) or linear (p = k (rho - rho0), the seed's "
             "classic)"},
            kEosChoices);
-  v.choice(kernel, {"--kernel", "", "kernel: cubic spline, Wendland C2 or muller (poly6 density, spiky gradient)"},
-           kKernelChoices);
+  v.choice(
+      kernel,
+      {"--kernel", "", "kernel: cubic spline, Wendland C2 or muller (poly6 density, spiky gradient; not with dfsph)"},
+      kKernelChoices);
   v.number(
       kernelSupport,
       {"--kernel-support", "dx",
@@ -219,6 +221,9 @@ std::string checkRunSettings(const RunSettings& run, const std::function<bool(st
     if (run.densityEquation == "continuity")
       return "--density-equation continuity is wcsph's: --solver " + run.solver + " sums the density";
   }
+  if (run.kernel == "muller" && run.solverName() == "dfsph")
+    return "--kernel muller: not with --solver dfsph (its density rate, from the spiky gradient, is not the rate "
+           "of its poly6 density: a still tank blows up at step 83)";
   if (run.kernelSupport && *run.kernelSupport != 2 && run.solverName() == "dfsph")
     return "--kernel-support: only 2 with --solver dfsph (its wall terms are not measured with layered walls)";
   if (run.densityDiffusion != "none" && run.densityEquation != "continuity")

@@ -26,7 +26,7 @@ double FluidSampler::localDensity(const Vec3& x) const {
         });
       },
       m_kernels);
-  return sum * m_simulation.particleMass();
+  return sum * m_simulation.particleMass() * m_simulation.densityNormalisation();  // as the density stage
 }
 
 double FluidSampler::density(const Vec3& x) const {

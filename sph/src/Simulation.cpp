@@ -10,6 +10,7 @@
 #include "sph/ContinuityDensity.hpp"
 #include "sph/HydrostaticEstimate.hpp"
 #include "sph/ZOrder.hpp"
+#include "sph/kernels/LatticeSum.hpp"
 #include "sph/solvers/PressureSolver.hpp"
 
 namespace sph {
@@ -28,6 +29,11 @@ void validate(const FluidParameters& p) {
   // warm start (docs/validation.md, "2D mode").
   require(p.dimensions == 3 || p.solver != "dfsph",
           "dfsph has no 2D form yet (unstable in a still 2D tank): use wcsph");
+  // DFSPH's solves predict the summation density from its rate, sum m v_ij .
+  // grad W: with Mueller's set (poly6 density, spiky gradient) that is not
+  // the rate of the density it corrects, and a still tank blew up at step 83.
+  require(p.solver != "dfsph" || p.kernel != KernelChoice::Muller2003,
+          "dfsph needs a kernel whose gradient is its density kernel's (not muller): use cubic or wendland");
   require(p.restDensity > 0, "rest density must be positive");
   require(p.particleSpacing > 0, "particle spacing dx must be positive");
   require(p.supportRadiusFactor >= 1 && p.supportRadiusFactor <= 4, "support radius factor must lie in [1, 4]");
@@ -96,6 +102,8 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
       m_guard(guard),
       m_executor(executor),
       m_kernels(makeKernelSet(parameters.kernel, parameters.supportRadius(), parameters.dimensions)),
+      m_densityNormalisation(std::visit(
+          [&](const auto& k) { return sph::densityNormalisation(k.density, parameters.particleSpacing); }, m_kernels)),
       m_fluid(parameters.particleMass(), parameters.restDensity),
       m_solver(makeSolver(m_fluid.store(), parameters)),
       m_boundary(makeBoundaryModel(std::move(walls), std::move(bodies), parameters, m_kernels)),
@@ -329,6 +337,7 @@ std::optional<GuardViolation> Simulation::densityStage(StepContext& ctx) {
   Real* rho = ctx.fluid.densities().data();
   const Real m = ctx.fluid.mass();
   const Real rho0 = ctx.parameters.restDensity;
+  const Real normalisation = ctx.simulation.densityNormalisation();
   const NeighborList& pairs = ctx.neighbors.fluid();
   std::visit(
       [&](const auto& kernels, const auto& boundary) {
@@ -337,7 +346,8 @@ std::optional<GuardViolation> Simulation::densityStage(StepContext& ctx) {
         const Real self = m * w.value(Real(0));
         const auto finish = [&](std::size_t i, Real fluidSum) {
           const Real boundarySum = boundary.densitySum(views, i, x[i], kernels, ctx.neighbors);
-          rho[i] = self + m * fluidSum + rho0 * boundarySum;  // Akinci et al. 2012, eq. (6)
+          // Akinci et al. 2012, eq. (6), over the kernel's lattice sum
+          rho[i] = (self + m * fluidSum + rho0 * boundarySum) * normalisation;
         };
         const std::size_t n = ctx.fluid.size();
         if constexpr (detail::kVectorisableKernel<std::decay_t<decltype(w)>>) {

@@ -51,6 +51,29 @@ TEST(StillWaterDfsph, HoldsTheHydrostaticPressureAtTheSolverTolerance) {
   for (const auto& x : tank->simulation().positions()) ASSERT_TRUE(walls.contains(x)) << x.transpose();
 }
 
+TEST(StillWaterDfsph, HoldsAWendlandTankAsItsSummationStartsAtTheRestDensity) {
+  // Given the still-water tank at dx 0.04 m with the Wendland C2 kernel at
+  // r_c = 2 dx, whose lattice sum is 1.0338: unscaled, this tank started
+  // 3.4 % compressed, the first density solve blew it apart and a particle
+  // left the domain at step 68 (0.11 s)
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.solver = "dfsph";
+  run.kernel = "wendland";
+  run.particleSpacing = 0.04;
+  auto tank = buildScene(HydrostaticTankScene{}, run);
+  ASSERT_NEAR(1 / double(tank->simulation().densityNormalisation()), 1.0338, 1e-4);
+  const double tolerance = tank->simulation().parameters().incompressible.densityTolerance;
+  // When it runs for 2 s, averaged over the last second
+  const HydrostaticRun result = runHydrostaticTank(tank->scene, *tank->instance, 2.0, 1.0);
+  // Then no guard stops it, its mean floor load is rho0 g H within 5 %
+  // (measured: -3.1 %) and its mean density error is below the solver's
+  // tolerance
+  ASSERT_FALSE(result.failure.has_value()) << result.failure->message;
+  const double expected = result.expectedBottomPressure;
+  EXPECT_NEAR(result.mean.floorPressure, expected, 0.05 * expected);
+  EXPECT_LT(result.mean.densityError.mean, tolerance);
+}
+
 TEST(StillWaterDfsph, WithTheExplicitForceLimitStaysHydrostaticToo) {
   // Given the still tank of the first test with --force-limit explicit, the
   // default before total: steps bound by the explicit accelerations alone

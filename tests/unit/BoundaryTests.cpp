@@ -148,7 +148,7 @@ TEST(OpenTank, ADropThatFliesOverTheRimIsSpilledAndTheOneInsideStays) {
 
 class RestingBlock : public ::testing::TestWithParam<KernelChoice> {};
 
-TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {
+TEST_P(RestingBlock, StartsAtTheRestDensityNextToWallsAndCornersWhateverTheKernel) {
   // Given a block of fluid filling the bottom of a tank, at rest
   FluidParameters parameters;
   parameters.particleSpacing = Real(0.02);
@@ -162,11 +162,12 @@ TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {
   Simulation simulation(parameters, fluid, std::move(boundary), guard, Executor(2));
   // When the first step computes the density
   ASSERT_FALSE(simulation.step().has_value());
-  // Then the interior density is the kernel's lattice sum (rho0 up to the
-  // kernel's own lattice error at r_c = 2 dx), a particle on the floor gets
-  // the same, and no particle next to walls or corners is compressed beyond
-  // it: the calibrated boundary volumes replace exactly the fluid the walls cut
-  // off (uncalibrated, eq. 4 gives +6 % on the floor and +15 % in corners).
+  // Then the interior density is rho0: the summation over the kernel's
+  // lattice sum (kernels/LatticeSum.hpp; unscaled, Wendland C2 read +3.4 %
+  // and poly6 +1.0 % here), a particle on the floor gets the same, and no
+  // particle next to walls or corners is compressed beyond it: the calibrated
+  // boundary volumes replace exactly the fluid the walls cut off
+  // (uncalibrated, eq. 4 gives +6 % on the floor and +15 % in corners).
   const auto rho = simulation.densities();
   const auto& x0 = fluid;  // initial positions, indexed by particle id
   const Real dx = parameters.particleSpacing;
@@ -179,9 +180,10 @@ TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {
               latticeSum += kernels.density.value(dx * std::sqrt(Real(i * i + j * j + k * k))) * dx * dx * dx;
       },
       makeKernelSet(parameters.kernel, parameters.supportRadius()));
+  if (std::abs(latticeSum - 1) >= 1e-3) EXPECT_NEAR(1.0 / double(simulation.densityNormalisation()), latticeSum, 1e-6);
   double maxRatio = 0;
   for (const Real r : rho) maxRatio = std::max(maxRatio, double(r) / 1000.0);
-  EXPECT_LT(maxRatio, latticeSum + 2e-3);
+  EXPECT_LT(maxRatio, 1 + 2e-3);
   double floorRatio = 0, interiorRatio = 0;
   const auto ids = simulation.fluid().ids();
   for (std::size_t k = 0; k < rho.size(); ++k) {
@@ -190,7 +192,7 @@ TEST_P(RestingBlock, StartsAtTheLatticeDensityNextToWallsAndCorners) {
     if ((x - Vec3(0.11, 0.09, 0.07)).norm() < Real(1e-3)) interiorRatio = rho[k] / 1000.0;
   }
   ASSERT_GT(interiorRatio, 0.9);
-  EXPECT_NEAR(interiorRatio, latticeSum, 1e-4);
+  EXPECT_NEAR(interiorRatio, 1.0, 1e-4);
   EXPECT_NEAR(floorRatio, interiorRatio, 2e-3);
 }
 

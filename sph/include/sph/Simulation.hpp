@@ -174,6 +174,11 @@ class Simulation {
   std::span<const Real> densities() const { return m_fluid.densities(); }
   std::span<const Real> pressures() const { return m_fluid.pressures(); }
   Real particleMass() const { return m_fluid.mass(); }
+  /// 1 / the density kernel's lattice sum (densityNormalisation in
+  /// kernels/LatticeSum.hpp): the summation density is scaled by it, so that
+  /// fluid at rest on its sampling lattice has the rest density whatever the
+  /// kernel and support.
+  Real densityNormalisation() const { return m_densityNormalisation; }
   /// The fluid's kinetic + gravitational energy [J], potential measured from
   /// the guard domain's lower corner; summed in fixed blocks in double
   /// (Executor::deterministicSum), over every process (call it on all).
@@ -224,6 +229,7 @@ class Simulation {
   GuardSettings m_guard;
   Executor m_executor;
   AnyKernelSet m_kernels;
+  Real m_densityNormalisation;  // after m_kernels: initialised from them
   Fluid m_fluid;
   std::unique_ptr<PressureSolver> m_solver;
   AnyBoundaryModel m_boundary;

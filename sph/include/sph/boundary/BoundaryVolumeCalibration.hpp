@@ -4,23 +4,9 @@
 #include <cmath>
 
 #include "sph/Real.hpp"
+#include "sph/kernels/LatticeSum.hpp"
 
 namespace sph {
-
-/// S(layer dx) = sum of W over an infinite square lattice plane of spacing dx
-/// at the distance layer * dx, in 1/m^3; in 2D over a lattice line, in 1/m^2.
-template <class Kernel>
-double flatWallPlaneSum(const Kernel& kernel, Real particleSpacing, int layer) {
-  const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
-  const int across = kernel.dimensions() == 2 ? 0 : reach;  // the plane's second direction
-  double sum = 0;
-  for (int a = -reach; a <= reach; ++a)
-    for (int b = -across; b <= across; ++b) {
-      const double r = particleSpacing * std::sqrt(double(a * a + b * b + layer * layer));
-      sum += kernel.value(static_cast<Real>(r));
-    }
-  return sum;
-}
 
 /// dx^3 sum_{k >= 1} S(k dx) (2D: dx^2 sum ...): the fraction of its kernel sum that a fluid
 /// particle one spacing from a flat wall misses behind the wall. The
@@ -30,7 +16,7 @@ template <class Kernel>
 double flatWallMissingFraction(const Kernel& kernel, Real particleSpacing) {
   const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
   double missing = 0;
-  for (int k = 1; k <= reach; ++k) missing += flatWallPlaneSum(kernel, particleSpacing, k);
+  for (int k = 1; k <= reach; ++k) missing += latticePlaneSum(kernel, particleSpacing, k);
   const double cell = kernel.dimensions() == 2 ? double(particleSpacing) * particleSpacing
                                                : double(particleSpacing) * particleSpacing * particleSpacing;
   return cell * missing;
@@ -45,8 +31,8 @@ inline Real latticeCell(int dimensions, Real particleSpacing) {
 /// (see StaticBoundary.hpp), from lattice sums of `kernel`.
 template <class Kernel>
 double flatWallVolumeCalibration(const Kernel& kernel, Real particleSpacing) {
-  const double s0 = flatWallPlaneSum(kernel, particleSpacing, 0);
-  const double s1 = flatWallPlaneSum(kernel, particleSpacing, 1);
+  const double s0 = latticePlaneSum(kernel, particleSpacing, 0);
+  const double s1 = latticePlaneSum(kernel, particleSpacing, 1);
   // The fluid misses dx^d * sum_k S(k); eq. 4 supplies S(dx) / S(0).
   return s1 > 0 ? flatWallMissingFraction(kernel, particleSpacing) * s0 / s1 : 1.0;
 }
