@@ -52,10 +52,10 @@ SceneLayout HydrostaticTankScene::layout(const RunSettings& run) {
   layout.wallViscosity = -1;     // the fluid's: still water, the walls damp it too
   layout.headroom = tankHeight;  // a still tank's particle never flies higher
   layout.openTop = false;
-  // The cubic spline starts at the lattice density; Wendland C2 and poly6
-  // start compressed (3.4 %, 1 %) and their expansion raises the potential
-  // energy (+5 % within 12 steps with Wendland at dx 0.04 m).
-  layout.energyGuard = run.kernelChoice() == KernelChoice::CubicSpline;
+  // The energy guard watches every kernel: since the summation density is
+  // divided by the kernel's lattice sum (kernels/LatticeSum.hpp), Wendland C2
+  // and poly6 no longer start compressed (3.4 %, 1 %), whose expansion had
+  // raised the potential energy by 5 % within 12 steps (Wendland, dx 0.04 m).
   return layout;
 }
 

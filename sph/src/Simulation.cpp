@@ -30,8 +30,10 @@ void validate(const FluidParameters& p) {
   require(p.dimensions == 3 || p.solver != "dfsph",
           "dfsph has no 2D form yet (unstable in a still 2D tank): use wcsph");
   // DFSPH's solves predict the summation density from its rate, sum m v_ij .
-  // grad W: with Mueller's set (poly6 density, spiky gradient) that is not
-  // the rate of the density it corrects, and a still tank blew up at step 83.
+  // grad W: with Mueller's set (poly6 density, spiky gradient) that is the
+  // rate of another function than the density it corrects (not a rescaling
+  // of it, as Wendland's 3 % under the lattice normalisation), and a still
+  // tank blew up at step 83.
   require(p.solver != "dfsph" || p.kernel != KernelChoice::Muller2003,
           "dfsph needs a kernel whose gradient is its density kernel's (not muller): use cubic or wendland");
   require(p.restDensity > 0, "rest density must be positive");

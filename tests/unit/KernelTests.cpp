@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "sph/kernels/CubicSplineKernel.hpp"
+#include "sph/kernels/LatticeSum.hpp"
 #include "sph/kernels/Poly6KernelMuller2003.hpp"
 #include "sph/kernels/SpikyKernelMuller2003.hpp"
 #include "sph/kernels/ViscosityKernelMuller2003.hpp"
@@ -179,6 +180,43 @@ TEST(KernelDimensions, TheTwoDimensionalNormalisationIsTheTwoDimensionalOne) {
   const CubicSplineKernel in2D(Real(0.04), 2), in3D(Real(0.04), 3);
   EXPECT_NEAR(double(in2D.value(0)) / double(in3D.value(0)), (40.0 / 7.0) / 8.0 * 0.04, 1e-6);
   EXPECT_THROW(CubicSplineKernel(Real(0.04), 1), std::invalid_argument);
+}
+
+TEST(LatticeKernelSum, IsTheSumOverTheSamplingLatticeInBothDimensionsAndNormalisesOnlyWhereItIsOff) {
+  // Given each density kernel at r_c = 2 dx and 3 dx, in 3D and in the x-z
+  // plane, and the same sum taken by brute force over a block of lattice
+  // sites around the origin (x, z and, in 3D, y), each weighted by dx^d
+  const Real dx = Real(0.02);
+  auto bruteForce = [&](const auto& kernel) {
+    const int reach = 4;
+    double sum = 0;
+    for (int i = -reach; i <= reach; ++i)
+      for (int j = kernel.dimensions() == 2 ? 0 : -reach; j <= (kernel.dimensions() == 2 ? 0 : reach); ++j)
+        for (int k = -reach; k <= reach; ++k) sum += kernel.value(dx * std::sqrt(Real(i * i + j * j + k * k)));
+    return sum * (kernel.dimensions() == 2 ? double(dx) * dx : double(dx) * dx * dx);
+  };
+  for (const int d : {2, 3})
+    for (const Real factor : {Real(2), Real(3)}) {
+      const CubicSplineKernel cubic(factor * dx, d);
+      const WendlandC2Kernel wendland(factor * dx, d);
+      const Poly6KernelMuller2003 poly6(factor * dx, d);
+      // Then latticeKernelSum is that sum, near 1 (each kernel is normalised
+      // in the continuum; the lattice misses it by up to 3.8 %)
+      for (const double sum :
+           {latticeKernelSum(cubic, dx), latticeKernelSum(wendland, dx), latticeKernelSum(poly6, dx)})
+        EXPECT_NEAR(sum, 1.0, 0.04) << d << "D, r_c = " << factor << " dx";
+      EXPECT_NEAR(latticeKernelSum(cubic, dx), bruteForce(cubic), 1e-6);
+      EXPECT_NEAR(latticeKernelSum(wendland, dx), bruteForce(wendland), 1e-6);
+      EXPECT_NEAR(latticeKernelSum(poly6, dx), bruteForce(poly6), 1e-6);
+      // and the density is scaled by its inverse where it is 0.1 % or more
+      // off 1, and left alone where it is closer (the cubic spline at 2 dx)
+      const double w = latticeKernelSum(wendland, dx);
+      EXPECT_NEAR(double(densityNormalisation(wendland, dx)), 1.0 / w, 1e-6);
+      if (factor == 2) {
+        EXPECT_GT(std::abs(w - 1), 0.03) << "Wendland C2 at 2 dx is 3.4-3.8 % over";
+        EXPECT_EQ(densityNormalisation(cubic, dx), Real(1));
+      }
+    }
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 ///
 /// Bins the current fluid positions once (a fresh grid: the simulation's own
 /// grid is one integration step old), then answers queries:
-///   density(x)  = sum_j m W(x - x_j)                     (fluid only)
+///   density(x)  = sum_j m W(x - x_j) / the lattice sum    (fluid only; Simulation::densityNormalisation)
 ///   pressure(x) = sum_j V_j p_j W / sum_j V_j W          (Shepard-normalised,
 ///                 so a point near a wall or the surface is not biased low)
 ///   waterHeight = the highest z on a vertical line where density(x) >= rho0/2

@@ -177,7 +177,8 @@ class Simulation {
   /// 1 / the density kernel's lattice sum (densityNormalisation in
   /// kernels/LatticeSum.hpp): the summation density is scaled by it, so that
   /// fluid at rest on its sampling lattice has the rest density whatever the
-  /// kernel and support.
+  /// kernel and support; 1 for sums within 0.1 % of 1 (the default cubic
+  /// spline, 0.99997 in 3D, 1.0009 in 2D).
   Real densityNormalisation() const { return m_densityNormalisation; }
   /// The fluid's kinetic + gravitational energy [J], potential measured from
   /// the guard domain's lower corner; summed in fixed blocks in double

@@ -10,8 +10,9 @@
 /// error at that support. In 3D that sum is 0.99997 for the cubic spline at
 /// r_c = 2 dx, 1.0098 for poly6, 1.0338 for Wendland C2 (1.0031 at r_c = 3 dx);
 /// in 2D 1.0009, 1.0146 and 1.0376 (1.0051). Unnormalised, a Wendland tank at
-/// r_c = 2 dx started 3.4 % compressed: WCSPH read a 27 kPa floor pressure in
-/// a 0.4 m tank, and DFSPH's first solve removed it in one blast.
+/// r_c = 2 dx started 3.4 % compressed: WCSPH's first step read a 27 kPa floor
+/// load in a 0.4 m tank (rho0 g H = 3.9 kPa), and DFSPH's first solve removed
+/// the compression in one blast.
 
 #include <cmath>
 
