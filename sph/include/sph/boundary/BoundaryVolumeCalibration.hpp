@@ -17,9 +17,7 @@ double flatWallMissingFraction(const Kernel& kernel, Real particleSpacing) {
   const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
   double missing = 0;
   for (int k = 1; k <= reach; ++k) missing += latticePlaneSum(kernel, particleSpacing, k);
-  const double cell = kernel.dimensions() == 2 ? double(particleSpacing) * particleSpacing
-                                               : double(particleSpacing) * particleSpacing * particleSpacing;
-  return cell * missing;
+  return latticeSiteVolume(kernel.dimensions(), particleSpacing) * missing;
 }
 
 /// The volume of one lattice cell of spacing dx: dx^3, in 2D dx^2 (per metre).

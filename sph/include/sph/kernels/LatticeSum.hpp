@@ -35,15 +35,19 @@ double latticePlaneSum(const Kernel& kernel, Real particleSpacing, int layer) {
   return sum;
 }
 
+/// The volume of a lattice site, dx^3 (2D: dx^2, per metre), in double.
+inline double latticeSiteVolume(int dimensions, Real particleSpacing) {
+  return dimensions == 2 ? double(particleSpacing) * particleSpacing
+                         : double(particleSpacing) * particleSpacing * particleSpacing;
+}
+
 /// dx^d sum_j W(|x_j|) over the lattice sites x_j (the origin included).
 template <class Kernel>
 double latticeKernelSum(const Kernel& kernel, Real particleSpacing) {
   const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
   double sum = 0;
   for (int layer = -reach; layer <= reach; ++layer) sum += latticePlaneSum(kernel, particleSpacing, layer);
-  const double cell = kernel.dimensions() == 2 ? double(particleSpacing) * particleSpacing
-                                               : double(particleSpacing) * particleSpacing * particleSpacing;
-  return cell * sum;
+  return latticeSiteVolume(kernel.dimensions(), particleSpacing) * sum;
 }
 
 /// What the summation density is multiplied by: 1 / latticeKernelSum, or 1
