@@ -21,6 +21,7 @@ add_library(sph
   src/boundary/DynamicBoundary.cpp
   src/boundary/WallLaw.cpp
   src/boundary/BoundaryAkinci2012.cpp
+  src/boundary/BoundaryAdami2012.cpp
   src/boundary/BoundaryModel.cpp
   src/solvers/SolverRegistry.cpp
   src/solvers/WeaklyCompressibleSph.cpp

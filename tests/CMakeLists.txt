@@ -160,6 +160,7 @@ if(SPH_BUILD_SCENES)
     "wave-flume|--kernel-support|--kernel-support 4"
     "hydrostatic-tank|--kernel-support: only 2 with --solver dfsph|--solver dfsph --kernel-support 3"
     "hydrostatic-tank|--kernel muller: not with --solver dfsph|--solver dfsph --kernel muller"
+    "hydrostatic-tank|--boundary-model|--boundary-model akinci"
   )
   set(index 0)
   foreach(case IN LISTS bad_input_cases)

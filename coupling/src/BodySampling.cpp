@@ -160,8 +160,8 @@ std::vector<Vec3> sampleBodySurface(const Shape& shape, Real dx, int dimensions,
     const auto* box = std::get_if<BoxShape>(&shape);
     if (!box)
       throw std::invalid_argument(
-          "--kernel-support above 2: only box bodies are sampled in several layers (a sphere, cylinder or mesh "
-          "body has one)");
+          "walls of several layers (--kernel-support above 2 or --boundary-model adami2012): only box bodies are "
+          "sampled in several layers (a sphere, cylinder or mesh body has one)");
     return sampleBoxSurface(Aabb{-Real(0.5) * box->size, Real(0.5) * box->size}, dx, 3, layers);
   }
   return std::visit(

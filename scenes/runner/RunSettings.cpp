@@ -4,6 +4,7 @@
 #include <limits>
 #include <vector>
 
+#include "sph/boundary/BoundaryModel.hpp"
 #include "sph/solvers/PressureSolver.hpp"
 
 namespace sph::scenes {
@@ -127,6 +128,13 @@ void RunSettings::declare(SettingVisitor& v) {
             "shear of the static walls: law-of-the-wall (a smooth floor's friction on water, Spalding's law at the "
             "first particle layer) or free-slip"},
            kWallFrictionChoices);
+  v.choice(boundaryModel,
+           {"--boundary-model", "",
+            "walls and bodies: akinci2012 (one layer of particles, each fluid particle's pressure mirrored onto it "
+            "and extrapolated along gravity) or adami2012 (dummy particles over the kernel's whole support, 2 "
+            "layers at r_c = 2 dx, each with the Shepard average of its fluid neighbours' pressure, Adami et al. "
+            "2012)"},
+           kBoundaryModelNames);
   v.number(endTime, {"--end-time", "s", "simulated time", K::Run}, kPositive);
   v.number(fps, {"--fps", "", "frames written per simulated second", K::Run}, kPositive);
   v.text(outputFolder, {"--out", "", "output folder (default results/<scene>)", K::Run}, "DIR");

@@ -50,6 +50,7 @@ struct RunSettings {
   int wallRepulsionBelow = IncompressibleSettings{}.wallRepulsionBelow;  ///< --wall-repulsion-below (DFSPH)
   std::string forceLimit = "auto";               ///< --force-limit auto|explicit|total (auto: total with DFSPH)
   std::string wallFriction = "law-of-the-wall";  ///< --wall-friction law-of-the-wall|free-slip
+  std::string boundaryModel = "akinci2012";      ///< --boundary-model akinci2012|adami2012
   // run control
   double endTime = 1;          ///< --end-time [s]
   double fps = 50;             ///< --fps, frames per simulated second
@@ -81,8 +82,9 @@ struct RunSettings {
   }
   /// The note --solver classic or --eos classic prints once; empty otherwise.
   std::string aliasNote() const;
-  /// Boundary layers the walls need for --kernel-support (FluidParameters::wallLayers()).
-  int wallLayers() const { return FluidParameters::wallLayersFor(Real(kernelSupport.value_or(2))); }
+  /// Boundary layers the walls need for --kernel-support and --boundary-model
+  /// (FluidParameters::wallLayers()).
+  int wallLayers() const { return FluidParameters::wallLayersFor(Real(kernelSupport.value_or(2)), boundaryModel); }
   KernelChoice kernelChoice() const { return parseKernelChoice(kernel).value_or(KernelChoice::CubicSpline); }
   PressureForce pressureForceChoice() const {
     return pressureForce == "muller2003" ? PressureForce::Muller2003 : PressureForce::Monaghan1992;

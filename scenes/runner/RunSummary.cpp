@@ -84,6 +84,8 @@ nlohmann::json parameterChoiceJson(const ParameterChoice& c) {
     j["density_tolerance"] = p.incompressible.densityTolerance;
     j["divergence_tolerance"] = p.incompressible.divergenceTolerance;
   }
+  j["boundary_model"] = p.boundary.model;
+  j["wall_layers"] = p.wallLayers();
   j["wall_friction"] = p.boundary.wallLaw.enabled ? "law-of-the-wall" : "free-slip";
   if (p.boundary.wallLaw.enabled) j["wall_law_molecular_viscosity"] = p.boundary.wallLaw.molecularViscosity;
   j["warnings"] = c.warnings;

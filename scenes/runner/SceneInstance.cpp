@@ -20,6 +20,7 @@ ParameterChoice chooseFor(const SceneLayout& layout, const Scene& scene, const R
   base.kernel = run.kernelChoice();
   base.pressureForce = run.pressureForceChoice();
   base.density = run.densitySettings();
+  base.boundary.model = run.boundaryModel;
   base.boundary.wallViscosity = layout.wallViscosity;
   base.dampingZones = layout.dampingZones;
   FlowScales scales;

@@ -127,6 +127,10 @@ Simulation::Simulation(const FluidParameters& parameters, std::span<const Vec3> 
   if (m_solver->hasImplicitSolve())
     estimateHydrostaticPressure(fluidPositions, boundary().positions(), parameters.gravity, parameters.restDensity,
                                 parameters.particleSpacing, m_fluid.pressures());
+  // Its dummies' density constraints sum the fluid of one process only.
+  require(!(m_decomposition && parameters.solver == "dfsph" && parameters.boundary.model == "adami2012"),
+          "dfsph with boundary model adami2012 runs on one process only (its dummy particles' constraints are not "
+          "split among processes)");
   if (m_decomposition) {
     Aabb region{fluidPositions[0], fluidPositions[0]};
     auto extend = [&](const Vec3& x) {
@@ -261,6 +265,16 @@ void Simulation::setRecordBoundaryForces(bool on) {
 std::span<const Vec3> Simulation::boundaryForces() const {
   if (m_wholeWalls) return m_wholeWallForces;
   return std::visit([](const auto& model) { return model.wallForces(); }, m_boundary);
+}
+std::span<const Real> Simulation::boundaryPressures() const {
+  return std::visit(
+      [](const auto& model) -> std::span<const Real> {
+        if constexpr (requires { model.wallPressures(); })
+          return model.wallPressures();
+        else
+          return {};
+      },
+      m_boundary);
 }
 std::uint64_t Simulation::boundaryForcesStep() const {
   return std::visit([](const auto& model) { return model.wallForcesStep(); }, m_boundary);

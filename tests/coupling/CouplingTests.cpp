@@ -137,8 +137,9 @@ TEST(WaterLevelFromFluidVolume, IsTheStillDepthAndRisesByWhatAHeldBoxDisplaces) 
 }
 
 /// A 0.3 x 0.3 x 0.12 m box held at mid-depth in 0.4 m of still water in a
-/// 0.6 x 0.6 m tank, dx = 0.02 m, alpha 1 (still water: settle fast).
-std::unique_ptr<Floating> heldBoxInStillWater() {
+/// 0.6 x 0.6 m tank, dx = 0.02 m, alpha 1 (still water: settle fast), with
+/// `boundaryModel` for walls and box.
+std::unique_ptr<Floating> heldBoxInStillWater(const std::string& boundaryModel = "akinci2012") {
   FloatingBoxScene held;
   held.tank = Vec3d(0.6, 0.6, 0.5);
   held.waterDepth = 0.4;
@@ -147,6 +148,7 @@ std::unique_ptr<Floating> heldBoxInStillWater() {
   held.hold = true;
   RunSettings run = coarseTank(0.02);
   run.alpha = 1;
+  run.boundaryModel = boundaryModel;
   return buildScene(held, run);
 }
 
@@ -168,30 +170,51 @@ TEST(HeldBoxReport, GivesTheMeanLoadAgainstRho0GV) {
   EXPECT_LT(std::abs(loads[0]["error"].get<double>()), 0.03);
 }
 
-TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
-  // Given a box held fixed in the middle of still water, dx = 0.02 m
-  auto scene = heldBoxInStillWater();
-  Simulation& sim = scene->simulation();
-  // When the water settles for 1 s, then averaging the next 0.5 s
+/// The fluid's mean force and torque on the held box over (1.0, 1.5] s.
+std::pair<Vec3d, Vec3d> meanHeldLoad(Floating& scene) {
+  Simulation& sim = scene.simulation();
   Vec3d force = Vec3d::Zero(), torque = Vec3d::Zero();
   int samples = 0;
   while (sim.time() < 1.5) {
-    const auto failure = scene->step();
-    ASSERT_FALSE(failure.has_value()) << failure->message;
+    const auto failure = scene.step();
+    if (failure) throw std::runtime_error(failure->message);
     if (sim.time() > 1.0) {
       force += sim.bodies().force(0).cast<double>();
       torque += sim.bodies().torque(0).cast<double>();
       ++samples;
     }
   }
-  force /= samples;
-  torque /= samples;
+  return {force / samples, torque / samples};
+}
+
+TEST(SubmergedBox, FeelsArchimedesForceAndNoTorque) {
+  // Given a box held fixed in the middle of still water, dx = 0.02 m
+  auto scene = heldBoxInStillWater();
+  // When the water settles for 1 s, then averaging the next 0.5 s
+  const auto [force, torque] = meanHeldLoad(*scene);
   // Then the fluid pushes it up with rho0 g V, within 3 % (1.12 rho0 g V
   // without the hydrostatic term of the mirrored wall pressure)
   const double buoyancy = 1000.0 * 9.81 * 0.3 * 0.3 * 0.12;
   EXPECT_NEAR(force.z(), buoyancy, 0.03 * buoyancy);
   EXPECT_LT(std::hypot(force.x(), force.y()), 0.03 * buoyancy);
   // and no torque: below 1 % of buoyancy times the box's half width
+  EXPECT_LT(torque.norm(), 0.01 * buoyancy * 0.15);
+}
+
+TEST(SubmergedBoxAdami2012, FeelsArchimedesForceAndNoTorqueAsWithOneLayer) {
+  // Given the held box of SubmergedBox, walls and box sampled as dummy
+  // particles in two layers, each with the Shepard average of its fluid
+  // neighbours' pressure (Adami et al. 2012)
+  auto scene = heldBoxInStillWater("adami2012");
+  ASSERT_EQ(scene->simulation().parameters().wallLayers(), 2);
+  // When the water settles for 1 s, then averaging the next 0.5 s
+  const auto [force, torque] = meanHeldLoad(*scene);
+  // Then the fluid pushes it up with rho0 g V within 3 % (measured +2.1 %;
+  // one layer: +1.3 %), sideways by less than 1 %, and with no torque (below
+  // 1 % of buoyancy times half its width)
+  const double buoyancy = 1000.0 * 9.81 * 0.3 * 0.3 * 0.12;
+  EXPECT_NEAR(force.z(), buoyancy, 0.03 * buoyancy);
+  EXPECT_LT(std::hypot(force.x(), force.y()), 0.01 * buoyancy);
   EXPECT_LT(torque.norm(), 0.01 * buoyancy * 0.15);
 }
 

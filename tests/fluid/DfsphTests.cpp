@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,6 +73,54 @@ TEST(StillWaterDfsph, HoldsAWendlandTankAsItsSummationStartsAtTheRestDensity) {
   const double expected = result.expectedBottomPressure;
   EXPECT_NEAR(result.mean.floorPressure, expected, 0.05 * expected);
   EXPECT_LT(result.mean.densityError.mean, tolerance);
+}
+
+/// The fluid particles within one spacing of the floor after `endTime` s of
+/// still water at dx 0.04 m with `boundaryModel`: how many, and their mean
+/// height above the floor's surface in spacings; the run's floor load error.
+struct FirstLayer {
+  std::size_t count = 0;
+  double height = 0;
+  double floorError = 0;
+};
+FirstLayer firstLayerOfStillDfsph(const std::string& boundaryModel, double endTime) {
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.solver = "dfsph";
+  run.particleSpacing = 0.04;
+  run.boundaryModel = boundaryModel;
+  auto tank = buildScene(HydrostaticTankScene{}, run);
+  const HydrostaticRun result = runHydrostaticTank(tank->scene, *tank->instance, endTime, 0.5);
+  if (result.failure) throw std::runtime_error(result.failure->message);
+  FirstLayer layer;
+  const double floor = double(tank->scene.tankInner().lower.z());
+  for (const Vec3& x : tank->simulation().positions())
+    if (double(x.z()) - floor < run.particleSpacing) {
+      ++layer.count;
+      layer.height += (double(x.z()) - floor) / run.particleSpacing;
+    }
+  if (layer.count > 0) layer.height /= double(layer.count);
+  layer.floorError = result.mean.floorPressure / result.expectedBottomPressure - 1;
+  return layer;
+}
+
+TEST(StillWaterDfsph, DummyParticleWallsHoldTheFirstLayerAtItsLatticeDistance) {
+  // Given still water 10 layers deep (a 10 x 10 lattice layer, dx 0.04 m),
+  // DFSPH, the walls as dummy particles whose own density constraints enter
+  // the density solve (adami2012)
+  // When it stands for 1.5 s
+  const FirstLayer dummies = firstLayerOfStillDfsph("adami2012", 1.5);
+  // Then the fluid's first layer stays whole (100 particles within a spacing
+  // of the floor, +-5) and about half a spacing up (mean at least 0.4 dx;
+  // measured 0.45), and the floor carries rho0 g H within 2 % (measured +1.0 %)
+  EXPECT_NEAR(double(dummies.count), 100.0, 5.0);
+  EXPECT_GT(dummies.height, 0.4);
+  EXPECT_LT(std::abs(dummies.floorError), 0.02);
+  // where with the single-sided wall impulse of one layer (akinci2012) the
+  // first layer closes in on the floor and thins out (measured: 84 particles
+  // at a mean 0.2 dx) and the floor carries 3 % too little
+  const FirstLayer single = firstLayerOfStillDfsph("akinci2012", 1.5);
+  EXPECT_LT(single.height, 0.3);
+  EXPECT_LT(double(single.count), 95.0);
 }
 
 TEST(StillWaterDfsph, WithTheExplicitForceLimitStaysHydrostaticToo) {

@@ -88,6 +88,49 @@ TEST(StillWaterTait, HoldsTheHydrostaticPressureAndSettles) {
   expectKineticEnergyDecays(w.run, endTime);
 }
 
+TEST(StillWaterAdami2012, HoldsTheHydrostaticPressureAndItsDummyParticlesCarryItLayerByLayer) {
+  // Given the tank of StillWaterTait with walls of dummy particles, two
+  // layers each with the Shepard average of its fluid neighbours' pressure
+  // extrapolated along gravity (Adami et al. 2012)
+  RunSettings run = defaultRun<HydrostaticTankScene>(2);
+  run.boundaryModel = "adami2012";
+  const double endTime = 1.2;
+  // When it settles for 1.2 s
+  const StillWater w = settle(HydrostaticTankScene{}, run, endTime);
+  ASSERT_FALSE(w.run.failure.has_value()) << w.run.failure->message;
+  // Then the floor carries rho0 g H, and so does the fluid's pressure field
+  expectHydrostatic(w);
+  expectConservedAndContained(w);
+  expectKineticEnergyDecays(w.run, endTime);
+  // and each layer of the floor's dummy particles, away from the side walls,
+  // carries the hydrostatic pressure of its own depth, rho0 g (H + d) at d
+  // below the floor (within 3 %): the deeper layer more, by rho0 g dx
+  const Simulation& sim = w.simulation();
+  const auto xb = sim.boundary().positions();
+  const auto pb = sim.boundaryPressures();
+  ASSERT_EQ(pb.size(), xb.size());
+  const Aabb inner = w.tank->scene.tankInner();
+  const double dx = run.particleSpacing, depth = w.tank->scene.waterDepth();
+  for (int layer = 0; layer < 2; ++layer) {
+    const double below = (layer + 0.5) * dx;
+    double sum = 0;
+    int n = 0;
+    for (std::size_t b = 0; b < xb.size(); ++b) {
+      const Vec3 x = xb[b];
+      const bool inLayer = std::abs(double(inner.lower.z() - x.z()) - below) < 0.25 * dx;
+      const bool awayFromSides = x.x() > inner.lower.x() + 3 * dx && x.x() < inner.upper.x() - 3 * dx &&
+                                 x.y() > inner.lower.y() + 3 * dx && x.y() < inner.upper.y() - 3 * dx;
+      if (inLayer && awayFromSides) {
+        sum += double(pb[b]);
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 0);
+    const double expected = 1000.0 * 9.81 * (depth + below);
+    EXPECT_NEAR(sum / n, expected, 0.03 * expected) << "floor layer " << layer << " (" << n << " particles)";
+  }
+}
+
 TEST(StillWaterContinuityDiffusion, StaysHydrostaticWithLittleViscosity) {
   // Given the same tank with the continuity density and Fourtakas et al.
   // 2019's density diffusion, and a tenth of the viscosity (alpha 0.1): the

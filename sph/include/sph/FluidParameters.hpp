@@ -10,8 +10,10 @@
 ///     boundary             the boundary model and its terms (boundary/BoundaryModel.hpp)
 ///     gravity, time step, reordering
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sph/EquationOfState.hpp"
@@ -164,11 +166,15 @@ struct FluidParameters {
   std::vector<DampingZone> dampingZones;  ///< none by default (stage "damping")
 
   Real supportRadius() const { return supportRadiusFactor * particleSpacing; }
-  /// Layers of boundary particles a wall needs so that a fluid particle one
-  /// spacing from it sees the wall wherever its support reaches: 1 for
-  /// r_c <= 2 dx (StaticBoundary.hpp's calibrated single layer), 2 up to 3 dx.
-  int wallLayers() const { return wallLayersFor(supportRadiusFactor); }
-  static int wallLayersFor(Real factor) {
+  /// Layers of boundary particles a wall needs. The single-layer model
+  /// (akinci2012): enough that a fluid particle one spacing from the wall sees
+  /// it wherever its support reaches, 1 for r_c <= 2 dx (StaticBoundary.hpp's
+  /// calibrated single layer), 2 up to 3 dx. Dummy particles (adami2012):
+  /// the whole support, ceil(r_c / dx) layers, so that a fluid particle on the
+  /// wall's surface still has a full support.
+  int wallLayers() const { return wallLayersFor(supportRadiusFactor, boundary.model); }
+  static int wallLayersFor(Real factor, std::string_view model = "akinci2012") {
+    if (model == "adami2012") return std::max(2, int(std::ceil(double(factor) - 1e-4)));
     return factor > Real(2) + Real(1e-4) ? int(std::ceil(double(factor) - 1e-4)) - 1 : 1;
   }
   Real particleMass() const {

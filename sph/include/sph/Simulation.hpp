@@ -197,6 +197,11 @@ class Simulation {
   /// all of it inside a WholeFluid.
   std::span<const Vec3> boundaryForces() const;
   std::uint64_t boundaryForcesStep() const;
+  /// The pressure [Pa] of each particle of boundary() where the boundary
+  /// model gives walls their own (adami2012, as of the last force pass with
+  /// an explicit pressure term: WCSPH); empty where walls mirror the fluid.
+  /// Split among processes: this process's held particles.
+  std::span<const Real> boundaryPressures() const;
 
   /// The restart state (SimulationState.hpp), between steps.
   SimulationState saveState() const;

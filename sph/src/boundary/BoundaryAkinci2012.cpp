@@ -39,8 +39,12 @@ BoundaryAkinci2012::BoundaryAkinci2012(StaticBoundary walls, DynamicBoundary bod
 }
 
 BoundaryAkinci2012::Views BoundaryAkinci2012::views() const {
-  return {SetView{m_walls.positions().data(), m_walls.volumes().data(), nullptr, m_walls.shearWeights().data()},
-          SetView{m_bodies.positions().data(), m_bodies.volumes().data(), m_bodies.velocities().data(), nullptr}};
+  const auto own = [](const std::vector<Real>& values) { return values.empty() ? nullptr : values.data(); };
+  constexpr std::size_t kW = Neighborhood::kWalls, kB = Neighborhood::kBodies;
+  return {SetView{m_walls.positions().data(), m_walls.volumes().data(), nullptr, m_walls.shearWeights().data(),
+                  own(m_ownPressures[kW]), own(m_ownImpulses[kW])},
+          SetView{m_bodies.positions().data(), m_bodies.volumes().data(), m_bodies.velocities().data(), nullptr,
+                  own(m_ownPressures[kB]), own(m_ownImpulses[kB])}};
 }
 
 void BoundaryAkinci2012::updateNeighbors(std::span<const Vec3> fluid, Real radius, const Executor& executor,
@@ -55,10 +59,6 @@ void BoundaryAkinci2012::updateNeighbors(std::span<const Vec3> fluid, Real radiu
 double BoundaryAkinci2012::maxSpeedSquared(const Executor& executor) const {
   const auto v = m_bodies.velocities();
   return executor.reduceMax(v.size(), 0.0, [&](std::size_t b) { return v[b].squaredNorm(); });
-}
-
-void BoundaryAkinci2012::beginForces(std::size_t fluidCount) {
-  if (m_wallLaw) m_wallShear.assign(fluidCount, Vec3::Zero());
 }
 
 // NOLINTNEXTLINE(performance-unnecessary-value-param): by value like the inline caller, applyWallLaw

@@ -12,6 +12,9 @@ AnyBoundaryModel makeBoundaryModel(StaticBoundary walls, DynamicBoundary bodies,
   if (name == "akinci2012")
     return AnyBoundaryModel(std::in_place_type<BoundaryAkinci2012>, std::move(walls), std::move(bodies), parameters,
                             kernels);
+  if (name == "adami2012")
+    return AnyBoundaryModel(std::in_place_type<BoundaryAdami2012>, std::move(walls), std::move(bodies), parameters,
+                            kernels);
   std::string known;
   for (const std::string_view model : kBoundaryModelNames) known += (known.empty() ? "" : ", ") + std::string(model);
   throw std::invalid_argument("unknown boundary model '" + name + "'; known: " + known);

@@ -62,11 +62,12 @@ void forcePass(StepContext& ctx, const Term& term, const Repulsion& repulsion, c
   const Real nu = ctx.parameters.viscosity;
   const Vec3 g = ctx.parameters.gravity;
   const NeighborList& pairs = ctx.neighbors.fluid();
+  boundary.beginForces(term, fluid.positions().first(fluid.size()), fluid.densities().first(fluid.size()),
+                       fluid.pressures().first(fluid.size()), kernels, ctx.neighbors, ctx.executor);
   const Neighborhood& neighbors = ctx.neighbors;
-  const auto views = boundary.views();
+  const auto views = boundary.views();  // after beginForces: a model's own pressures
   const auto& gradW = kernels.gradient;
   const auto& viscW = kernels.viscosity;
-  boundary.beginForces(fluid.size());
   constexpr bool kSeparable = Term::kPairs && SeparablePressure<Term>;
   std::vector<Real> ownParts;  // own(p_i, rho_i) of a separable pressure form
   if constexpr (kSeparable) {

@@ -130,8 +130,8 @@ class DivergenceFreeSph final : public PressureSolver {
   /// iterations and the mean error reached.
   template <class Boundary>
   std::pair<int, double> correctDivergence(StepContext& ctx, const Boundary& boundary, Real dt);
-  template <class Boundary>
-  std::pair<int, double> correctDensity(StepContext& ctx, const Boundary& boundary, Real dt);
+  template <class Kernels, class Boundary>
+  std::pair<int, double> correctDensity(StepContext& ctx, const Kernels& kernels, Boundary& boundary, Real dt);
   /// v_i -= sum_j m (s_i / rho_i + s_j / rho_j) grad W_ij + the boundary's
   /// part; adds s to `total`.
   template <class Boundary>
@@ -173,8 +173,11 @@ class DivergenceFreeSph final : public PressureSolver {
 
 void DivergenceFreeSph::computePressure(StepContext& ctx) {
   std::visit(
-      [&](const auto& kernels, const auto& boundary) {
+      [&](const auto& kernels, auto& boundary) {
         computeFactors(ctx, kernels, boundary);
+        if constexpr (std::decay_t<decltype(boundary)>::kWallConstraints)
+          boundary.prepareWallConstraints(ctx.fluid.positions().first(ctx.fluid.size()), ctx.fluid.mass(), kernels,
+                                          ctx.neighbors, ctx.executor);
         m_stats = SolverStats{};
         m_divergenceDt = ctx.lastTimeStep;
         if (ctx.parameters.incompressible.divergenceSolve && ctx.step > 0) {
@@ -198,7 +201,7 @@ void DivergenceFreeSph::solve(StepContext& ctx) {
         const std::size_t own = ctx.fluid.size();
         if (recordAcceleration)
           m_predictedVelocity.assign(ctx.fluid.velocities().begin(), ctx.fluid.velocities().begin() + own);
-        const auto [iterations, error] = correctDensity(ctx, boundary, dt);
+        const auto [iterations, error] = correctDensity(ctx, kernels, boundary, dt);
         if (recordAcceleration) {  // a and the solve's (v - v*) / dt
           const Vec3* vNew = ctx.fluid.velocities().data();
           const Vec3* a = ctx.fluid.accelerations().data();
@@ -365,8 +368,11 @@ void DivergenceFreeSph::forEachDensityRate(const StepContext& ctx, const Boundar
   });
 }
 
-template <class Boundary>
-std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const Boundary& boundary, Real dt) {
+template <class Kernels, class Boundary>
+std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const Kernels& kernels, Boundary& boundary,
+                                                         Real dt) {
+  // Dummy particles with density constraints of their own (BoundaryAdami2012).
+  constexpr bool kWallConstraints = Boundary::kWallConstraints;
   const auto& settings = ctx.parameters.incompressible;
   const Real rho0 = ctx.parameters.restDensity;
   ParticleStore& store = ctx.fluid.store();
@@ -397,6 +403,9 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
     s[i] = warm * start[i] * dt;
     kappa[i] = 0;
   });
+  if constexpr (kWallConstraints)
+    boundary.startWallConstraints(ctx.fluid.positions().first(n), ctx.fluid.densities().first(n),
+                                  ctx.fluid.pressures().first(n), warm, dt, kernels, ctx.neighbors, ctx.executor);
   if (warm > 0) applyImpulse(ctx, boundary, m_densityImpulse);
 
   int iterations = 0;
@@ -413,14 +422,18 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
           // it has: the pressure stays >= 0 (no tension at free surfaces).
           s[i] = std::max(omega * alpha[i] * e / dt, -kappa[i]);
         });
+    if constexpr (kWallConstraints)
+      boundary.updateWallImpulses(ctx.fluid.velocities(), ctx.fluid.mass(), dt, omega, ctx.executor);
     mean = deterministicMean(ctx, error) / rho0;
     if ((iterations >= settings.minIterations && mean <= settings.densityTolerance) ||
         iterations >= settings.maxIterations)
       break;
+    if constexpr (kWallConstraints) boundary.commitWallImpulses();
     applyImpulse(ctx, boundary, m_densityImpulse);
   }
   // The impulses summed s; as a pressure: kappa = sum s / dt, p = rho kappa.
   ctx.executor.forEach(n, [&](std::size_t i) { kappa[i] /= dt; });
+  if constexpr (kWallConstraints) boundary.finishWallConstraints(dt);
   return {iterations, mean};
 }
 

@@ -81,6 +81,13 @@ class BoundaryAkinci2012 {
     const Real* psi;
     const Vec3* v;
     const Real* shear;  ///< wall-law weights (static walls); nullptr: none
+    /// The model's own pressure of each particle [Pa] (BoundaryAdami2012);
+    /// nullptr: each fluid particle mirrors its own (mirroredPressure).
+    const Real* pressure = nullptr;
+    /// DFSPH: this iteration's impulse s_b / rho_b of each particle's own
+    /// density constraint (BoundaryAdami2012); nullptr: none (the impulse on
+    /// the fluid is single-sided, Akinci eq. 10).
+    const Real* impulse = nullptr;
   };
   using Views = std::array<SetView, Neighborhood::kSetCount>;
 
@@ -141,8 +148,14 @@ class BoundaryAkinci2012 {
   [[gnu::always_inline]] ForceTerms forceTerms(const Views& views, std::size_t i, Vec3 xi, Vec3 vi, Real pi, Real rhoi,
                                                const Term& term, const Repulsion& repulsion, const Kernels& kernels,
                                                const Neighborhood& neighbors) const;
-  /// Called before a force pass over `fluidCount` particles.
-  void beginForces(std::size_t fluidCount);
+  /// Called before a force pass with `term` over the fluid (x, rho, p: its
+  /// own particles, no ghosts): here only the wall law's storage.
+  template <class Term, class Kernels>
+  void beginForces(const Term& /*term*/, std::span<const Vec3> x, std::span<const Real> /*rho*/,
+                   std::span<const Real> /*p*/, const Kernels& /*kernels*/, Neighborhood& /*neighbors*/,
+                   const Executor& /*executor*/) {
+    if (m_wallLaw) m_wallShear.assign(x.size(), Vec3::Zero());
+  }
   /// The law of the wall's shear on particle i, subtracted from `ai`; keeps
   /// it for the walls' reaction.
   [[gnu::always_inline]] void applyWallLaw(std::size_t i, Vec3 vi, Real weight, Vec3 normal, Vec3& ai) {
@@ -170,6 +183,9 @@ class BoundaryAkinci2012 {
   void restoreWallForces(std::vector<Vec3> forces, std::uint64_t step);
 
   // --- DFSPH (Bender & Koschier 2017) -----------------------------------
+  /// Whether the boundary particles carry density constraints of their own
+  /// in DFSPH's solves (BoundaryAdami2012): not here.
+  static constexpr bool kWallConstraints = false;
   /// grad W of every boundary pair of a step, in the neighbour lists' order.
   using GradientCache = std::array<std::vector<Vec3>, Neighborhood::kSetCount>;
   void resizeGradients(GradientCache& cache, const Neighborhood& neighbors) const;
@@ -178,7 +194,9 @@ class BoundaryAkinci2012 {
   template <class Kernels>
   [[gnu::always_inline]] void addGradients(const Views& views, std::size_t i, Vec3 xi, const Kernels& kernels,
                                            const Neighborhood& neighbors, GradientCache& cache, Vec3& sum) const;
-  /// Adds the impulse's boundary part sum_b (rho0 psi_b s_i) grad W_ib to `dv`.
+  /// Adds the impulse's boundary part sum_b rho0 psi_b (s_i + q_b) grad W_ib
+  /// to `dv`, with s_i here particle i's impulse over its density and q_b
+  /// the boundary particle's own (SetView::impulse; 0 where none).
   [[gnu::always_inline]] void addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors,
                                          const GradientCache& cache, Vec3& dv) const;
   /// Adds sum_b rho0 psi_b (v_i - v_b) . grad W_ib to `rate`.
@@ -191,7 +209,7 @@ class BoundaryAkinci2012 {
   void addImpulseReactions(std::span<const Vec3> x, std::span<const Real> rho, Real mass, const Kernels& kernels,
                            Neighborhood& neighbors, const Executor& executor, PressureOverDt&& pressureOverDt);
 
- private:
+ protected:
   /// The law of the wall's shear where particle i touches wall-law walls.
   void applyWallShear(std::size_t i, Vec3 vi, Real weight, Vec3 normal, Vec3& ai);
   /// Hydrostatic extrapolation of the fluid pressure p_i at x_i to the wall
@@ -230,6 +248,12 @@ class BoundaryAkinci2012 {
   std::vector<Vec3> m_wallForces;
   std::uint64_t m_wallForcesStep = 0;
   std::vector<Vec3> m_bodyForces;  ///< reaction on each body particle
+  /// Each set's own boundary pressures (SetView::pressure) where a derived
+  /// model computes them; empty: mirrored.
+  std::array<std::vector<Real>, Neighborhood::kSetCount> m_ownPressures;
+  /// Each set's impulses s_b / rho_b of the iteration (SetView::impulse)
+  /// where a derived model solves for them; empty: none.
+  std::array<std::vector<Real>, Neighborhood::kSetCount> m_ownImpulses;
 };
 
 // --- templates ------------------------------------------------------------
@@ -294,7 +318,7 @@ inline BoundaryAkinci2012::ForceTerms BoundaryAkinci2012::forceTerms(const Views
         terms.wallLawNormal += weight * rib;
       }
       if constexpr (Term::kWalls) {
-        const Real pb = mirroredPressure(pi, rhoi, gravity, xi, set.x[b]);
+        const Real pb = set.pressure ? set.pressure[b] : mirroredPressure(pi, rhoi, gravity, xi, set.x[b]);
         terms.pressure += (term.wall(pi, rhoi, pb) * set.psi[b]) * gradW.gradient(rib, r);
       }
       if (set.v ? repelledByBodies : repelledByWalls) repulsionSum += repulsionWeight(r, range) * rib;
@@ -344,7 +368,7 @@ void BoundaryAkinci2012::gatherSet(std::size_t set, const Term& term, const Repu
       const Real r = rib.norm();
       // Reaction -m a_i(b) of the pressure, repulsion, friction and wall-law terms.
       if constexpr (Term::kWalls) {
-        const Real pb = mirroredPressure(p[i], rho[i], m_gravity, x[i], view.x[b]);
+        const Real pb = view.pressure ? view.pressure[b] : mirroredPressure(p[i], rho[i], m_gravity, x[i], view.x[b]);
         force += (m * term.wall(p[i], rho[i], pb) * view.psi[b]) * kernels.gradient.gradient(rib, r);
       }
       if (repulsion.repelled(i, fromBody, neighbors))
@@ -379,13 +403,17 @@ inline void BoundaryAkinci2012::addGradients(const Views& views, std::size_t i, 
 
 inline void BoundaryAkinci2012::addImpulse(const Views& views, std::size_t i, Real si, const Neighborhood& neighbors,
                                            const GradientCache& cache, Vec3& dv) const {
-  if (si == Real(0)) return;
   for (std::size_t s = 0; s < Neighborhood::kSetCount; ++s) {
     const NeighborList* list = neighbors.boundary(s);
     if (!list) continue;
     const SetView& set = views[s];
     const Vec3* gradients = cache[s].data() + list->offsets[i];
-    for (const std::uint32_t b : list->of(i)) dv += (m_restDensity * set.psi[b] * si) * *gradients++;
+    if (set.impulse) {
+      for (const std::uint32_t b : list->of(i))
+        dv += (m_restDensity * set.psi[b] * (si + set.impulse[b])) * *gradients++;
+    } else if (si != Real(0)) {
+      for (const std::uint32_t b : list->of(i)) dv += (m_restDensity * set.psi[b] * si) * *gradients++;
+    }
   }
 }
 

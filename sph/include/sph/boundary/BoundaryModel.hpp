@@ -9,7 +9,8 @@
 ///   neighbours     updateNeighbors       fluid -> boundary lists (Neighborhood)
 ///   density        densitySum            sum_b psi_b W_ib
 ///                  continuityRate        sum_b rho0 psi_b (v_i - v_b) . grad W_ib
-///   forces         forceTerms,           the wall's pressure term for the
+///   forces         beginForces,          the model's own wall pressures (if
+///                  forceTerms,           any), the wall's pressure term for the
 ///                  applyWallLaw          solver's pressure form, friction,
 ///                                        repulsion, the law of the wall
 ///   reactions      gatherReactions       the reaction on walls and bodies
@@ -31,6 +32,7 @@
 #include <string_view>
 #include <variant>
 
+#include "sph/boundary/BoundaryAdami2012.hpp"
 #include "sph/boundary/BoundaryAkinci2012.hpp"
 
 namespace sph {
@@ -59,7 +61,7 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
   { cmodel.maxSpeedSquared(executor) } -> std::same_as<double>;
   { cmodel.densitySum(views, i, vector, kernels, neighbors) } -> std::same_as<Real>;
   { cmodel.continuityRate(views, i, vector, vector, kernels, neighbors) } -> std::same_as<Real>;
-  model.beginForces(i);
+  model.beginForces(detail::ProbePressureForm{}, x, s, s, kernels, neighbors, executor);
   {
     cmodel.template forceTerms<true>(views, i, vector, vector, scalar, scalar, detail::ProbePressureForm{}, repulsion,
                                      kernels, neighbors)
@@ -78,12 +80,13 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
 };
 
 static_assert(BoundaryModel<BoundaryAkinci2012>);
+static_assert(BoundaryModel<BoundaryAdami2012>);
 
 /// Every boundary model, for std::visit: one entry per model.
-using AnyBoundaryModel = std::variant<BoundaryAkinci2012>;
+using AnyBoundaryModel = std::variant<BoundaryAkinci2012, BoundaryAdami2012>;
 
 /// The names FluidParameters::boundary.model accepts, in --help's order.
-inline constexpr std::string_view kBoundaryModelNames[] = {"akinci2012"};
+inline constexpr std::string_view kBoundaryModelNames[] = {"akinci2012", "adami2012"};
 
 /// The model named by parameters.boundary.model over `walls` and `bodies`;
 /// throws std::invalid_argument for an unknown name.
