@@ -322,6 +322,26 @@ TEST(FloatingBoxDfsph, SettlesAtTheArchimedesDraftOfTheFluidsOwnVolume) {
   EXPECT_GT(std::abs(fromZero.byVolume - expected), tolerance);
 }
 
+TEST(FloatingBoxDfsphAdami2012, FloatsAtTheArchimedesDraftOfTheFluidsOwnVolumeAtThreeParticlesOfHeight) {
+  // Given the floating-box scene at dx 0.03 m (3.3 particles of box height)
+  // with DFSPH, walls and box as dummy particles with density constraints of
+  // their own (adami2012)
+  RunSettings run = coarseTank(0.03);
+  run.solver = "dfsph";
+  run.boundaryModel = "adami2012";
+  auto scene = buildScene(FloatingBoxScene{}, run);
+  // When it floats for 2.5 s, averaged over the last 0.5 s (it has settled
+  // by 2 s: the draft by the volume stays within 0.0492-0.0499 m to 4 s)
+  const Drafts drafts = meanDrafts(*scene, 2.0, 2.5);
+  // Then against the level the fluid's own volume gives it floats at the
+  // Archimedes draft within 3 % (measured +1.2 % at 4 s), upright; with one
+  // layer and the single-sided wall impulse the first fluid layer closes in
+  // on the walls and the same draft reads +21 to +23 % (docs/validation.md)
+  const double expected = 0.5 * 0.1;
+  EXPECT_NEAR(drafts.byVolume, expected, 0.03 * expected);
+  EXPECT_LT(tiltDegrees(scene->world().orientation(0)), 1.0);
+}
+
 TEST(FloatingBox2D, SettlesAtTheArchimedesDraft) {
   // Given the default box's x-z section in 2D: 0.4 x 0.1 m of density 500
   // (a unit-width prism: mass and inertia per metre, as the 2D fluid's

@@ -197,10 +197,12 @@ class Simulation {
   /// all of it inside a WholeFluid.
   std::span<const Vec3> boundaryForces() const;
   std::uint64_t boundaryForcesStep() const;
-  /// The pressure [Pa] of each particle of boundary() where the boundary
-  /// model gives walls their own (adami2012, as of the last force pass with
-  /// an explicit pressure term: WCSPH); empty where walls mirror the fluid.
-  /// Split among processes: this process's held particles.
+  /// The pressure [Pa] of each static wall particle where the boundary
+  /// model gives walls their own (adami2012: as of the last force pass with
+  /// WCSPH, the last density solve with DFSPH; empty before the first step,
+  /// and not restored by restoreState() until the next step); empty where
+  /// walls mirror the fluid. Split among processes: this process's held
+  /// particles, also inside a WholeFluid (not the gathered boundary()).
   std::span<const Real> boundaryPressures() const;
 
   /// The restart state (SimulationState.hpp), between steps.

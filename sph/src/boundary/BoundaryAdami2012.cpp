@@ -1,7 +1,5 @@
 #include "sph/boundary/BoundaryAdami2012.hpp"
 
-#include <stdexcept>
-#include <string>
 #include <utility>
 
 #include "sph/kernels/LatticeSum.hpp"
@@ -11,9 +9,6 @@ namespace sph {
 BoundaryAdami2012::BoundaryAdami2012(StaticBoundary walls, DynamicBoundary bodies, const FluidParameters& parameters,
                                      const AnyKernelSet& kernels)
     : BoundaryAkinci2012(std::move(walls), std::move(bodies), parameters, kernels) {
-  if (parameters.wallLayers() < 2)
-    throw std::invalid_argument("boundary model adami2012 needs walls of at least two layers, not " +
-                                std::to_string(parameters.wallLayers()));
   m_spacing = parameters.particleSpacing;
   m_dimensions = parameters.dimensions;
   m_densityNormalisation =

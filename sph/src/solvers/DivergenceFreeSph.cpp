@@ -23,7 +23,9 @@
 //
 // Both solves are Jacobi iterations of the same pressure impulse
 //   v_i -= sum_j m (s_i / rho_i + s_j / rho_j) grad W_ij
-//          + sum_b rho0 psi_b (s_i / rho_i) grad W_ib
+//          + sum_b rho0 psi_b (s_i / rho_i [+ s_b / rho_b]) grad W_ib
+// (the bracket: in the density solve, with a boundary model whose particles
+// carry density constraints of their own, BoundaryAdami2012)
 // with s_i = omega alpha_i e_i / dt (density error e_i, eq. 12) or
 // s_i = omega alpha_i (D rho_i / Dt) (divergence, eq. 9; only where the
 // neighbourhood is nearly full, not at the free surface), each clamped so that
@@ -403,6 +405,10 @@ std::pair<int, double> DivergenceFreeSph::correctDensity(StepContext& ctx, const
     s[i] = warm * start[i] * dt;
     kappa[i] = 0;
   });
+  // The dummies start from the fluid's whole pressure of the last step (or
+  // the first step's estimate), both solves' parts. From the fluid's own
+  // start, the density solve's part alone, a still tank was calmer but its
+  // floor load drifted up to +3.1 % (docs/validation.md, "Dummy-particle walls").
   if constexpr (kWallConstraints)
     boundary.startWallConstraints(ctx.fluid.positions().first(n), ctx.fluid.densities().first(n),
                                   ctx.fluid.pressures().first(n), warm, dt, kernels, ctx.neighbors, ctx.executor);

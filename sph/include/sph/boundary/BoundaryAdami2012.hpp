@@ -16,8 +16,8 @@
 /// and 0 where no fluid is in reach. The solver's pressure form takes it as
 /// the wall pressure in place of the per-pair mirror of BoundaryAkinci2012
 /// (density rho_i for the dummy, as that mirror: Adami's eq. 28 density
-/// differs from it by p_b / (7 B) at most, 0.2 % at 1 m of depth and c0 =
-/// 40 m/s). Walls only push (p_b >= 0), as in the single-layer model.
+/// differs from it by p_b / (7 B) = p_b / (rho0 c0^2) at most, 0.6 % at 1 m of
+/// depth and c0 = 40 m/s). Walls only push (p_b >= 0), as in the single-layer model.
 ///
 /// Everything else (density sums, friction, repulsion, reactions, the law
 /// of the wall) is BoundaryAkinci2012's with the lattice volumes.
@@ -26,22 +26,19 @@
 /// particle carries a density constraint of its own, as a fluid particle
 /// that does not move: rho_b = rho_b,walls + sum_f m W_bf (its own set's
 /// dummies, fixed, plus the fluid), the predicted error e_b = rho_b + dt
-/// sum_f m (v_f - v_b) . grad W_fb - rho0, compression only, and the Jacobi
-/// impulse s_b = omega alpha_b e_b / dt with alpha_b = rho_b / (m rho0 psi_b
-/// sum_f |grad W_fb|^2), clamped as the fluid's so that its summed pressure
-/// stays >= 0. The impulse on a fluid particle next to the wall is then the
-/// symmetric pair's, rho0 psi_b (s_i / rho_i + s_b / rho_b) grad W_ib. With
-/// the single-sided impulse alone (Akinci eq. 10, BoundaryAkinci2012) a
-/// fluid particle can only push itself off the wall through its own
-/// constraint's gradient, sum_j m grad W_ij + sum_b rho0 psi_b grad W_ib,
-/// which vanishes where the dummies complete its support: the first layer
-/// closes in on the wall until its support is lopsided (measured: 0.17 dx
-/// from the wall's surface, and 23 % sparser, docs/validation.md). A
-/// pressure that the walls carry themselves is what Adami's condition gives
-/// WCSPH; here the constraint gives it to DFSPH, and every pair impulse stays
-/// antisymmetric (the dummy takes the reaction). The divergence solve keeps
-/// the single-sided wall term. The dummies' pressure is p_b = rho_b times
-/// its summed impulses over dt (wallPressures()).
+/// sum_f m (v_f - v_b) . grad W_fb - rho0, and the Jacobi impulse s_b =
+/// omega alpha_b e_b / dt with alpha_b = rho_b / (m rho0 psi_b max(sum_f
+/// |grad W_fb|^2, a flat wall's)), clamped as the fluid's so that its summed
+/// pressure stays >= 0 (an expanding dummy gives pressure back, never more
+/// than it has). The solve stops on the fluid's mean error alone. The impulse on a fluid particle next to the wall is
+/// then the symmetric pair's, rho0 psi_b (s_i / rho_i + s_b / rho_b) grad W_ib. With the single-sided impulse alone
+/// (Akinci eq. 10, BoundaryAkinci2012) a fluid particle can only push itself off the wall through its own constraint's
+/// gradient, sum_j m grad W_ij + sum_b rho0 psi_b grad W_ib, which vanishes where the dummies complete its support: the
+/// first layer closes in on the wall until its support is lopsided (measured in still water: 0.15-0.2 dx from the
+/// wall's surface, 16-20 % sparser, docs/validation.md). A pressure that the walls carry themselves is what Adami's
+/// condition gives WCSPH; here the constraint gives it to DFSPH, and every pair impulse stays antisymmetric (the dummy
+/// takes the reaction). The divergence solve keeps the single-sided wall term. The dummies' pressure is p_b = rho_b
+/// times its summed impulses over dt (wallPressures()).
 ///
 /// Left out: Adami's body-acceleration term (g - a_b): bodies extrapolate
 /// along g alone, which is right for a body at rest or in uniform motion.
@@ -62,8 +59,8 @@ namespace sph {
 
 class BoundaryAdami2012 : public BoundaryAkinci2012 {
  public:
-  /// As BoundaryAkinci2012; throws std::invalid_argument where `parameters`
-  /// give the walls fewer than two layers (FluidParameters::wallLayers()).
+  /// As BoundaryAkinci2012, with walls and bodies sampled in
+  /// FluidParameters::wallLayers() layers (at least 2 for this model).
   BoundaryAdami2012(StaticBoundary walls, DynamicBoundary bodies, const FluidParameters& parameters,
                     const AnyKernelSet& kernels);
 
@@ -87,9 +84,9 @@ class BoundaryAdami2012 : public BoundaryAkinci2012 {
   template <class Kernels>
   void prepareWallConstraints(std::span<const Vec3> x, Real mass, const Kernels& kernels, Neighborhood& neighbors,
                               const Executor& executor);
-  /// Before a density solve of step `dt` whose fluid starts from `warm`
-  /// times its pressure p (the last step's, or the first step's estimate):
-  /// the dummies start from `warm` times the Shepard average of it
+  /// Before a density solve of step `dt`, with the fluid's pressure p of the
+  /// last step (or the first step's estimate): the dummies start from
+  /// `warm` times the Shepard average of it
   /// extrapolated along gravity (the WCSPH wall pressure above), as the
   /// impulse s_b = warm p_b / rho_b dt, already summed (the warm start
   /// applies it with the fluid's).
@@ -186,7 +183,9 @@ class BoundaryAdami2012 : public BoundaryAkinci2012 {
   int m_dimensions = 3;
   Real m_flatCoupling = 0;  ///< flatWallCoupling() of the kernels, once
   std::array<Constraints, Neighborhood::kSetCount> m_constraints;
-  std::array<const NeighborList*, Neighborhood::kSetCount> m_constraintLists{};  ///< transposed, of the step
+  /// The transposed lists of the step (Neighborhood::transposed), from
+  /// prepareWallConstraints to the step's density solve and reactions.
+  std::array<const NeighborList*, Neighborhood::kSetCount> m_constraintLists{};
 };
 
 template <class Kernel>

@@ -53,6 +53,9 @@ concept BoundaryModel = requires(Model model, const Model& cmodel, const typenam
                                  const RepelEveryone& repulsion, typename Model::GradientCache& cache,
                                  typename Model::ForceTerms terms, std::span<const Vec3> x, std::span<const Real> s,
                                  const Executor& executor, Vec3 vector, Real scalar, std::size_t i) {
+  // Whether DFSPH's density solve calls the model's own constraints
+  // (BoundaryAdami2012: prepareWallConstraints and the rest).
+  { Model::kWallConstraints } -> std::convertible_to<bool>;
   { cmodel.walls() } -> std::same_as<const StaticBoundary&>;
   { model.walls() } -> std::same_as<StaticBoundary&>;
   { model.bodies() } -> std::same_as<DynamicBoundary&>;
