@@ -10,7 +10,6 @@ BoundaryAdami2012::BoundaryAdami2012(StaticBoundary walls, DynamicBoundary bodie
                                      const AnyKernelSet& kernels)
     : BoundaryAkinci2012(std::move(walls), std::move(bodies), parameters, kernels) {
   m_spacing = parameters.particleSpacing;
-  m_dimensions = parameters.dimensions;
   m_densityNormalisation =
       std::visit([&](const auto& k) { return densityNormalisation(k.density, parameters.particleSpacing); }, kernels);
 }

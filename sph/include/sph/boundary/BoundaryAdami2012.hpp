@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "sph/boundary/BoundaryAkinci2012.hpp"
+#include "sph/kernels/LatticeSum.hpp"
 
 namespace sph {
 
@@ -71,8 +72,8 @@ class BoundaryAdami2012 : public BoundaryAkinci2012 {
                    const Kernels& kernels, Neighborhood& neighbors, const Executor& executor) {
     BoundaryAkinci2012::beginForces(term, x, rho, p, kernels, neighbors, executor);
     if constexpr (Term::kWalls) {
-      dummyPressures(Neighborhood::kWalls, m_walls.positions(), x, rho, p, kernels, neighbors, executor);
-      dummyPressures(Neighborhood::kBodies, m_bodies.positions(), x, rho, p, kernels, neighbors, executor);
+      for (std::size_t set = 0; set < Neighborhood::kSetCount; ++set)
+        dummyPressures(set, x, rho, p, kernels, neighbors, executor);
     }
   }
 
@@ -100,8 +101,7 @@ class BoundaryAdami2012 : public BoundaryAkinci2012 {
       std::vector<Real>& own = m_ownImpulses[set];
       std::fill(own.begin(), own.end(), Real(0));
       if (!m_constraintLists[set] || warm <= 0) continue;
-      const auto xb = set == Neighborhood::kWalls ? m_walls.positions() : m_bodies.positions();
-      dummyPressures(set, xb, x, rho, p, kernels, neighbors, executor);
+      dummyPressures(set, x, rho, p, kernels, neighbors, executor);
       const std::vector<Real>& pb = m_ownPressures[set];
       for (std::size_t b = 0; b < c.summed.size(); ++b) {
         c.summed[b] = warm * pb[b] / c.density[b] * dt;
@@ -143,10 +143,11 @@ class BoundaryAdami2012 : public BoundaryAkinci2012 {
   template <class Kernel>
   void fixedDensities(std::size_t set, const Kernel& kernel);
 
+  /// Every dummy of set `set`: p_b, the Shepard average (see the header).
   template <class Kernels>
-  void dummyPressures(std::size_t set, std::span<const Vec3> xb, std::span<const Vec3> x, std::span<const Real> rho,
-                      std::span<const Real> p, const Kernels& kernels, Neighborhood& neighbors,
-                      const Executor& executor) {
+  void dummyPressures(std::size_t set, std::span<const Vec3> x, std::span<const Real> rho, std::span<const Real> p,
+                      const Kernels& kernels, Neighborhood& neighbors, const Executor& executor) {
+    const std::span<const Vec3> xb = positionsOf(set);
     std::vector<Real>& out = m_ownPressures[set];
     out.resize(xb.size());
     if (xb.empty()) return;
@@ -168,20 +169,20 @@ class BoundaryAdami2012 : public BoundaryAkinci2012 {
   /// dummy: a flat wall's first layer, the least coupling alpha_b assumes.
   template <class Gradient>
   Real flatWallCoupling(const Gradient& gradient) const {
-    double sum = 0;
-    const int reach = int(std::ceil(double(gradient.supportRadius() / m_spacing)));
-    for (int i = -reach; i <= reach; ++i)
-      for (int j = m_dimensions == 2 ? 0 : -reach; j <= (m_dimensions == 2 ? 0 : reach); ++j) {
-        const Vec3 r(Real(i) * m_spacing, Real(j) * m_spacing, m_spacing);
-        sum += double(gradient.gradient(r, r.norm()).squaredNorm());
-      }
-    return Real(sum);
+    const Real dx = m_spacing;
+    return Real(sumOverLatticePlane(gradient, dx, [&](int a, int b) {
+      const Vec3 r(Real(a) * dx, Real(b) * dx, dx);
+      return double(gradient.gradient(r, r.norm()).squaredNorm());
+    }));
+  }
+  /// The particles of set `set`: the static walls or the bodies.
+  std::span<const Vec3> positionsOf(std::size_t set) const {
+    return set == Neighborhood::kWalls ? m_walls.positions() : m_bodies.positions();
   }
 
   Real m_densityNormalisation = 1;  ///< the fluid's summation factor (kernels/LatticeSum.hpp)
   Real m_spacing = 0;               ///< dx [m]
-  int m_dimensions = 3;
-  Real m_flatCoupling = 0;  ///< flatWallCoupling() of the kernels, once
+  Real m_flatCoupling = 0;          ///< flatWallCoupling() of the kernels, once
   std::array<Constraints, Neighborhood::kSetCount> m_constraints;
   /// The transposed lists of the step (Neighborhood::transposed), from
   /// prepareWallConstraints to the step's density solve and reactions.
@@ -233,7 +234,7 @@ void BoundaryAdami2012::prepareWallConstraints(std::span<const Vec3> x, Real mas
   const Real flat = m_flatCoupling;
   for (std::size_t set = 0; set < Neighborhood::kSetCount; ++set) {
     Constraints& c = m_constraints[set];
-    const std::size_t count = set == Neighborhood::kWalls ? m_walls.size() : m_bodies.size();
+    const std::size_t count = positionsOf(set).size();
     m_constraintLists[set] = nullptr;
     m_ownImpulses[set].assign(count, Real(0));
     if (count == 0 || !neighbors.boundary(set)) continue;

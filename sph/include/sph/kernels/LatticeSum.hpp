@@ -20,19 +20,26 @@
 
 namespace sph {
 
-/// S(layer dx) = sum of W over an infinite square lattice plane of spacing dx
-/// at the distance layer * dx, in 1/m^3; in 2D over a lattice line, in 1/m^2.
-template <class Kernel>
-double latticePlaneSum(const Kernel& kernel, Real particleSpacing, int layer) {
+/// The sum of term(a, b) over the sites (a dx, b dx) of a square lattice
+/// plane within the kernel's reach (in 2D a lattice line: b = 0 only).
+template <class Kernel, class Term>
+double sumOverLatticePlane(const Kernel& kernel, Real particleSpacing, Term&& term) {
   const int reach = static_cast<int>(std::ceil(kernel.supportRadius() / particleSpacing));
   const int across = kernel.dimensions() == 2 ? 0 : reach;  // the plane's second direction
   double sum = 0;
   for (int a = -reach; a <= reach; ++a)
-    for (int b = -across; b <= across; ++b) {
-      const double r = particleSpacing * std::sqrt(double(a * a + b * b + layer * layer));
-      sum += kernel.value(static_cast<Real>(r));
-    }
+    for (int b = -across; b <= across; ++b) sum += term(a, b);
   return sum;
+}
+
+/// S(layer dx) = sum of W over an infinite square lattice plane of spacing dx
+/// at the distance layer * dx, in 1/m^3; in 2D over a lattice line, in 1/m^2.
+template <class Kernel>
+double latticePlaneSum(const Kernel& kernel, Real particleSpacing, int layer) {
+  return sumOverLatticePlane(kernel, particleSpacing, [&](int a, int b) {
+    const double r = particleSpacing * std::sqrt(double(a * a + b * b + layer * layer));
+    return double(kernel.value(static_cast<Real>(r)));
+  });
 }
 
 /// The volume of a lattice site, dx^3 (2D: dx^2, per metre), in double.
